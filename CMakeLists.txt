@@ -44,20 +44,29 @@ if(MAPFBENCH_SANITIZE)
   target_link_options(mapfbench_options INTERFACE -fsanitize=${MAPFBENCH_SANITIZE})
 endif()
 
-# The framework: one static library.
+# The framework: the MAPF model and the planner API, one static library. It is all a planner or
+# component may use.
 file(GLOB MAPFBENCH_FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/framework/src/*.cpp)
-add_library(mapfbench_framework STATIC ${MAPFBENCH_FRAMEWORK_SOURCES} ${MAPFBENCH_GIT_REV_SOURCE})
+add_library(mapfbench_framework STATIC ${MAPFBENCH_FRAMEWORK_SOURCES})
 target_include_directories(mapfbench_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/framework/include)
 target_link_libraries(mapfbench_framework
   PUBLIC fmt::fmt yaml-cpp TBB::tbb nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE mapfbench_options)
-target_compile_definitions(mapfbench_framework PRIVATE
+
+# The experiment harness (runs, sweeps, result files, generators): built on the framework, used by
+# apps/, tests and benchmarks; never by a planner (mapfbench_check_component_includes below).
+file(GLOB MAPFBENCH_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/src/*.cpp)
+add_library(mapfbench_harness STATIC ${MAPFBENCH_HARNESS_SOURCES} ${MAPFBENCH_GIT_REV_SOURCE})
+target_include_directories(mapfbench_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness/include)
+target_link_libraries(mapfbench_harness PUBLIC mapfbench_framework PRIVATE mapfbench_options)
+target_compile_definitions(mapfbench_harness PRIVATE
   MAPFBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   MAPFBENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_dependencies(mapfbench_framework mapfbench_git_rev)
+add_dependencies(mapfbench_harness mapfbench_git_rev)
 
 # Components: every folder under baselines/ and planners/ (found by a glob, so a new planner in
-# a new folder needs no edit here) is an OBJECT library; its static registrars always link.
+# a new folder needs no edit here) is an OBJECT library that links the framework only; its
+# static registrars always link.
 file(GLOB MAPFBENCH_COMPONENT_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/baselines/* ${CMAKE_CURRENT_SOURCE_DIR}/planners/*)
 list(SORT MAPFBENCH_COMPONENT_DIRS)
@@ -68,13 +77,15 @@ foreach(dir ${MAPFBENCH_COMPONENT_DIRS})
     if(TARGET mapfbench_${name})
       message(FATAL_ERROR "two component folders are named '${name}'; rename one of them")
     endif()
-    mapfbench_component_dir(mapfbench_${name} ${rel})
+    mapfbench_component_dir(mapfbench_${name} ${rel} mapfbench_framework)
+    mapfbench_check_component_includes(${rel})
   endif()
 endforeach()
-mapfbench_component_dir(mapfbench_apps_lib apps/commands)
+mapfbench_component_dir(mapfbench_apps_lib apps/commands "mapfbench_harness;CLI11::CLI11")
 
 add_executable(mapfbench apps/mapfbench.cpp)
-target_link_libraries(mapfbench PRIVATE mapfbench_all_components CLI11::CLI11 mapfbench_options)
+target_link_libraries(mapfbench PRIVATE mapfbench_all_components mapfbench_harness CLI11::CLI11
+                                        mapfbench_options)
 set_target_properties(mapfbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(MAPFBENCH_BUILD_TESTS)

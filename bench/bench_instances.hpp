@@ -8,8 +8,8 @@
 #include <string>
 #include <utility>
 
+#include "mapfbench/harness/run.hpp"
 #include "mapfbench/instance.hpp"
-#include "mapfbench/run.hpp"
 
 namespace mapfbench::bench {
 

@@ -11,8 +11,8 @@
 #include <numeric>
 #include <optional>
 
+#include "mapfbench/harness/run.hpp"
 #include "mapfbench/online_planner.hpp"
-#include "mapfbench/run.hpp"
 #include "planners/fhhf/conflict_detector.hpp"
 #include "planners/fhhf/conflict_resolver.hpp"
 #include "planners/fhhf/grouper.hpp"

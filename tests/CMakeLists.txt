@@ -4,7 +4,7 @@ include(GoogleTest)
 
 file(GLOB_RECURSE MAPFBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(mapfbench_tests ${MAPFBENCH_TEST_SOURCES})
-target_link_libraries(mapfbench_tests PRIVATE mapfbench_all_components GTest::gtest
+target_link_libraries(mapfbench_tests PRIVATE mapfbench_all_components mapfbench_harness GTest::gtest
                                               GTest::gtest_main mapfbench_options)
 target_include_directories(mapfbench_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(mapfbench_tests PRIVATE

@@ -6,7 +6,7 @@
 
 #include <cctype>
 
-#include "mapfbench/generators.hpp"
+#include "mapfbench/harness/generators.hpp"
 #include "mapfbench/planner.hpp"
 #include "mapfbench/validator.hpp"
 #include "tests/test_support.hpp"

@@ -1,7 +1,7 @@
 // Test helpers that need the framework.
 #include "tests/test_support.hpp"
 
-#include "mapfbench/run.hpp"
+#include "mapfbench/harness/run.hpp"
 
 namespace mapfbench::testing {
 

@@ -6,7 +6,7 @@
 
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
-#include "mapfbench/generators.hpp"
+#include "mapfbench/harness/generators.hpp"
 
 namespace mapfbench::cli {
 namespace {

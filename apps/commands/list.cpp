@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "apps/commands/command.hpp"
-#include "mapfbench/component_catalog.hpp"
+#include "mapfbench/harness/component_catalog.hpp"
 
 namespace mapfbench::cli {
 namespace {

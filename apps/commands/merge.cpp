@@ -12,8 +12,8 @@
 
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
-#include "mapfbench/sweep_snapshot.hpp"
-#include "mapfbench/sweep_store.hpp"
+#include "mapfbench/harness/sweep_snapshot.hpp"
+#include "mapfbench/harness/sweep_store.hpp"
 
 namespace mapfbench::cli {
 namespace {

@@ -3,8 +3,8 @@
 
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
-#include "mapfbench/lacam_format.hpp"
-#include "mapfbench/run.hpp"
+#include "mapfbench/harness/lacam_format.hpp"
+#include "mapfbench/harness/run.hpp"
 
 namespace mapfbench::cli {
 namespace {

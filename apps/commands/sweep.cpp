@@ -7,9 +7,9 @@
 
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
-#include "mapfbench/sweep_config.hpp"
-#include "mapfbench/sweep_plan.hpp"
-#include "mapfbench/sweep_runner.hpp"
+#include "mapfbench/harness/sweep_config.hpp"
+#include "mapfbench/harness/sweep_plan.hpp"
+#include "mapfbench/harness/sweep_runner.hpp"
 
 namespace mapfbench::cli {
 namespace {

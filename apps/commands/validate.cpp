@@ -7,8 +7,8 @@
 
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
+#include "mapfbench/harness/lacam_format.hpp"
 #include "mapfbench/json.hpp"
-#include "mapfbench/lacam_format.hpp"
 #include "mapfbench/metrics.hpp"
 #include "mapfbench/validator.hpp"
 

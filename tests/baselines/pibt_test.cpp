@@ -6,7 +6,7 @@
 
 #include "baselines/pibt/pibt_kernel.hpp"
 #include "mapfbench/distance_table.hpp"
-#include "mapfbench/run.hpp"
+#include "mapfbench/harness/run.hpp"
 #include "tests/baselines/planner_harness.hpp"
 #include "tests/test_support.hpp"
 

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "mapfbench/generators.hpp"
+#include "mapfbench/harness/generators.hpp"
 #include "tests/test_support.hpp"
 
 namespace mapfbench {

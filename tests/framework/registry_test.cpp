@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mapfbench/component_catalog.hpp"
+#include "mapfbench/harness/component_catalog.hpp"
 #include "mapfbench/planner.hpp"
 
 namespace mapfbench {

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "mapfbench/error.hpp"
-#include "mapfbench/lacam_format.hpp"
+#include "mapfbench/harness/lacam_format.hpp"
 #include "mapfbench/planner.hpp"
 #include "mapfbench/validator.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "mapfbench/generators.hpp"
+#include "mapfbench/harness/generators.hpp"
 #include "mapfbench/metrics.hpp"
 #include "mapfbench/planner.hpp"
 #include "mapfbench/validator.hpp"

@@ -1,5 +1,5 @@
 // The append-only results file of a sweep, and its repair on resume.
-#include "mapfbench/sweep_store.hpp"
+#include "mapfbench/harness/sweep_store.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>

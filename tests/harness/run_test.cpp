@@ -1,7 +1,7 @@
 // One run end to end (the harness behind `solve` and every sweep run): the result record, and
 // that a planner's claims are never trusted (an invalid "solved" counts as failed, a throwing
 // planner is recorded, bad parameters are bad input).
-#include "mapfbench/run.hpp"
+#include "mapfbench/harness/run.hpp"
 
 #include <gtest/gtest.h>
 

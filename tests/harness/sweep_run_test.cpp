@@ -8,7 +8,7 @@
 #include <map>
 #include <set>
 
-#include "tests/framework/sweep_test_util.hpp"
+#include "tests/harness/sweep_test_util.hpp"
 
 namespace mapfbench::testing {
 namespace {

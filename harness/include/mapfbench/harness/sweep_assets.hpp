@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "mapfbench/sweep_config.hpp"
+#include "mapfbench/harness/sweep_config.hpp"
 
 namespace mapfbench {
 

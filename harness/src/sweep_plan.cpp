@@ -1,6 +1,6 @@
 // Sweep expansion: planner variants (cartesian product of swept parameters and horizons),
 // instances, matched budgets, run ids, and the shard partition.
-#include "mapfbench/sweep_plan.hpp"
+#include "mapfbench/harness/sweep_plan.hpp"
 
 #include <fmt/format.h>
 

@@ -5,9 +5,9 @@
 
 #include <memory>
 
+#include "mapfbench/harness/sweep_plan.hpp"
 #include "mapfbench/instance.hpp"
 #include "mapfbench/json.hpp"
-#include "mapfbench/sweep_plan.hpp"
 
 namespace mapfbench {
 

@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "mapfbench/error.hpp"
-#include "tests/framework/sweep_test_util.hpp"
+#include "tests/harness/sweep_test_util.hpp"
 
 namespace mapfbench::testing {
 namespace {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "mapfbench/harness/sweep_config.hpp"
+#include "mapfbench/harness/sweep_plan.hpp"
 #include "mapfbench/json.hpp"
-#include "mapfbench/sweep_config.hpp"
-#include "mapfbench/sweep_plan.hpp"
 
 namespace mapfbench {
 

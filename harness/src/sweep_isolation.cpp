@@ -1,5 +1,5 @@
 // Running one sweep run in-process or in a forked child that answers over a pipe.
-#include "mapfbench/sweep_isolation.hpp"
+#include "mapfbench/harness/sweep_isolation.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -17,7 +17,7 @@
 #include <new>
 
 #include "mapfbench/error.hpp"
-#include "mapfbench/run.hpp"
+#include "mapfbench/harness/run.hpp"
 
 namespace mapfbench {
 

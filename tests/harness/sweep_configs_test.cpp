@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <map>
 
+#include "mapfbench/harness/run.hpp"
 #include "mapfbench/planner.hpp"
-#include "mapfbench/run.hpp"
-#include "tests/framework/sweep_test_util.hpp"
+#include "tests/harness/sweep_test_util.hpp"
 
 namespace mapfbench::testing {
 namespace {

@@ -1,5 +1,5 @@
 // Sweep configuration: include layering, strict key/type validation, ${VAR} expansion, globs.
-#include "mapfbench/sweep_config.hpp"
+#include "mapfbench/harness/sweep_config.hpp"
 
 #include <fmt/format.h>
 #include <glob.h>
@@ -16,8 +16,8 @@
 #include <sstream>
 
 #include "mapfbench/error.hpp"
+#include "mapfbench/harness/run.hpp"
 #include "mapfbench/params.hpp"
-#include "mapfbench/run.hpp"
 
 namespace mapfbench {
 

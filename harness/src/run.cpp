@@ -1,5 +1,5 @@
 // One run end to end: resolve, load, time, solve, validate, record.
-#include "mapfbench/run.hpp"
+#include "mapfbench/harness/run.hpp"
 
 #include <fmt/format.h>
 #include <tbb/task_arena.h>

@@ -1,6 +1,6 @@
 // The LaCAM result format: the exact text the published planners write, a write/read round trip
 // that gives back the same solution, and the reader's errors (file and line).
-#include "mapfbench/lacam_format.hpp"
+#include "mapfbench/harness/lacam_format.hpp"
 
 #include <gtest/gtest.h>
 

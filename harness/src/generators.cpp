@@ -1,6 +1,6 @@
 // Random and warehouse map generators and the MovingAI-style random scenario generator. All
 // randomness is SplitMix64 seeded from counter_hash, so a seed gives the same file everywhere.
-#include "mapfbench/generators.hpp"
+#include "mapfbench/harness/generators.hpp"
 
 #include <algorithm>
 #include <cmath>

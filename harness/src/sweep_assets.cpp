@@ -1,13 +1,13 @@
 // Generated maps and scenarios of a sweep, written deterministically under the output folder.
-#include "mapfbench/sweep_assets.hpp"
+#include "mapfbench/harness/sweep_assets.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "mapfbench/error.hpp"
-#include "mapfbench/generators.hpp"
-#include "mapfbench/sweep_snapshot.hpp"
+#include "mapfbench/harness/generators.hpp"
+#include "mapfbench/harness/sweep_snapshot.hpp"
 
 namespace mapfbench {
 

@@ -1,5 +1,5 @@
 // Progress display of a sweep.
-#include "mapfbench/sweep_progress.hpp"
+#include "mapfbench/harness/sweep_progress.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>

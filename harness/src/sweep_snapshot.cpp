@@ -1,5 +1,5 @@
 // config.resolved.yaml and plan.jsonl of a sweep.
-#include "mapfbench/sweep_snapshot.hpp"
+#include "mapfbench/harness/sweep_snapshot.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "mapfbench/error.hpp"
-#include "mapfbench/run.hpp"
+#include "mapfbench/harness/run.hpp"
 
 namespace mapfbench {
 

@@ -1,6 +1,6 @@
 // The generators: deterministic random maps, MovingAI's warehouse maps reproduced cell for cell,
 // and random scenarios that satisfy every Instance check with MovingAI's optimal-length column.
-#include "mapfbench/generators.hpp"
+#include "mapfbench/harness/generators.hpp"
 
 #include <gtest/gtest.h>
 

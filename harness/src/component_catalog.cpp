@@ -1,5 +1,5 @@
 // Walks the registry index (planners first, then the other roles by name).
-#include "mapfbench/component_catalog.hpp"
+#include "mapfbench/harness/component_catalog.hpp"
 
 #include <algorithm>
 

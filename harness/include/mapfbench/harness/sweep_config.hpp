@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "mapfbench/generators.hpp"
+#include "mapfbench/harness/generators.hpp"
 
 namespace mapfbench {
 

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "mapfbench/harness/sweep_config.hpp"
+#include "mapfbench/harness/sweep_plan.hpp"
+#include "mapfbench/harness/sweep_runner.hpp"
+#include "mapfbench/harness/sweep_store.hpp"
 #include "mapfbench/json.hpp"
-#include "mapfbench/sweep_config.hpp"
-#include "mapfbench/sweep_plan.hpp"
-#include "mapfbench/sweep_runner.hpp"
-#include "mapfbench/sweep_store.hpp"
 #include "tests/test_support.hpp"
 
 namespace mapfbench::testing {

@@ -6,8 +6,8 @@
 #include <functional>
 #include <string>
 
-#include "mapfbench/sweep_config.hpp"
-#include "mapfbench/sweep_plan.hpp"
+#include "mapfbench/harness/sweep_config.hpp"
+#include "mapfbench/harness/sweep_plan.hpp"
 
 namespace mapfbench {
 

@@ -1,5 +1,5 @@
 // Writer and reader of the LaCAM result format.
-#include "mapfbench/lacam_format.hpp"
+#include "mapfbench/harness/lacam_format.hpp"
 
 #include <fmt/format.h>
 

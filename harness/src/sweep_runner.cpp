@@ -1,5 +1,5 @@
 // Sweep execution: resume, shard, workers, matched budgets, the overrun check, progress.
-#include "mapfbench/sweep_runner.hpp"
+#include "mapfbench/harness/sweep_runner.hpp"
 
 #include <fmt/format.h>
 
@@ -11,11 +11,11 @@
 #include <thread>
 
 #include "mapfbench/error.hpp"
-#include "mapfbench/sweep_assets.hpp"
-#include "mapfbench/sweep_isolation.hpp"
-#include "mapfbench/sweep_progress.hpp"
-#include "mapfbench/sweep_snapshot.hpp"
-#include "mapfbench/sweep_store.hpp"
+#include "mapfbench/harness/sweep_assets.hpp"
+#include "mapfbench/harness/sweep_isolation.hpp"
+#include "mapfbench/harness/sweep_progress.hpp"
+#include "mapfbench/harness/sweep_snapshot.hpp"
+#include "mapfbench/harness/sweep_store.hpp"
 
 namespace mapfbench {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "mapfbench/harness/run.hpp"
+#include "mapfbench/harness/sweep_config.hpp"
 #include "mapfbench/json.hpp"
-#include "mapfbench/run.hpp"
-#include "mapfbench/sweep_config.hpp"
 
 namespace mapfbench {
 
