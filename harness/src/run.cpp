@@ -9,6 +9,7 @@
 #include <exception>
 #include <filesystem>
 
+#include "fnv1a.hpp"
 #include "mapfbench/distance_table.hpp"
 #include "mapfbench/metrics.hpp"
 #include "mapfbench/observer.hpp"
@@ -20,15 +21,6 @@ namespace {
 
 std::string file_name(const std::string& path) {
   return std::filesystem::path(path).filename().string();
-}
-
-uint64_t fnv1a(const std::string& s) {
-  uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
 }
 
 Params params_of(const RunSpec& spec) {

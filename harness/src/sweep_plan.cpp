@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "fnv1a.hpp"
 #include "mapfbench/error.hpp"
 
 namespace mapfbench {
@@ -15,14 +16,6 @@ namespace mapfbench {
 namespace fs = std::filesystem;
 
 namespace {
-
-uint64_t fnv1a(const std::string& s, uint64_t h = 1469598103934665603ULL) {
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
 
 std::string scalar_text(const Json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
@@ -161,7 +154,7 @@ SweepPlan expand_sweep(const SweepConfig& cfg, const std::string& out_dir) {
     return generated ? (out / p).lexically_normal().string() : p;
   };
   std::set<std::string> ids;
-  uint64_t digest = 1469598103934665603ULL;
+  uint64_t digest = kFnv1aOffset;
 
   auto make_run = [&](const SweepMap& m, const SweepScenario& s, int agents, uint64_t seed,
                       size_t vi) {
