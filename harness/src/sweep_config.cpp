@@ -230,65 +230,6 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   return s;
 }
 
-// ---- include layering -------------------------------------------------------------------
-
-struct Layer {
-  Where where;
-  YAML::Node root;
-};
-
-YAML::Node load_yaml(const std::string& text, const std::string& shown) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(fmt::format("{}:{}: YAML syntax error: {}", shown, e.mark.line + 1, e.msg));
-  }
-}
-
-const std::vector<std::string> kTopKeys = {
-    "include", "name",         "maps",    "scenarios", "agents",          "horizons", "seeds",
-    "repeats", "time_limit_s", "threads", "isolation", "memory_limit_mb", "planners"};
-
-void collect_layers(const std::string& text, const Where& where, std::vector<std::string>& chain,
-                    std::vector<Layer>& layers, std::vector<std::string>& files) {
-  YAML::Node root = load_yaml(text, where.file);
-  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) fail(where, root, "a sweep configuration must be a map of keys");
-  check_keys(where, root, "the sweep configuration", kTopKeys);
-  if (const auto inc = root["include"]) {
-    std::vector<YAML::Node> items;
-    if (inc.IsScalar()) {
-      items.push_back(inc);
-    } else if (inc.IsSequence()) {
-      for (const auto& i : inc) items.push_back(i);
-    } else {
-      type_fail(where, inc, "include", "a file name or a list of them");
-    }
-    for (const auto& item : items) {
-      const std::string path =
-          expand_path(where, item, "include", as_string(where, item, "include"));
-      std::error_code ec;
-      if (!fs::is_regular_file(path, ec))
-        fail(where, item, fmt::format("bad include '{}': no such file '{}'", item.Scalar(), path));
-      const std::string canon = fs::weakly_canonical(path, ec).string();
-      if (std::find(chain.begin(), chain.end(), canon) != chain.end())
-        fail(where, item, fmt::format("bad include '{}': include cycle", item.Scalar()));
-      std::ifstream in(path);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      chain.push_back(canon);
-      // Shown relative to the working directory when it is below it, as the top file is.
-      const fs::path rel = fs::path(path).lexically_proximate(fs::current_path());
-      const std::string shown = rel.empty() || *rel.begin() == ".." ? path : rel.string();
-      collect_layers(ss.str(), Where{shown, fs::path(path).parent_path().string()}, chain, layers,
-                     files);
-      chain.pop_back();
-    }
-  }
-  layers.push_back(Layer{where, root});
-  files.push_back(where.file);
-}
-
 // ---- sections ---------------------------------------------------------------------------
 
 struct ScenarioRule {
@@ -296,73 +237,85 @@ struct ScenarioRule {
   YAML::Node node;
 };
 
+// `scenarios: {files: ...}`: the files matching the patterns ({map} is the map's name).
+std::vector<SweepScenario> scenario_files_for(const ScenarioRule& rule, const SweepMap& map,
+                                              int max_agents) {
+  const Where& w = rule.where;
+  const YAML::Node& n = rule.node;
+  for (const char* k : {"count", "seed", "agents"})
+    if (n[k]) fail(w, n[k], fmt::format("'scenarios.{}' only applies to 'generate'", k));
+  std::vector<YAML::Node> patterns;
+  const auto f = n["files"];
+  if (f.IsScalar()) {
+    patterns.push_back(f);
+  } else {
+    require_list(w, f, "scenarios.files");
+    for (const auto& p : f) patterns.push_back(p);
+  }
+  std::vector<SweepScenario> out;
+  std::set<std::string> seen;
+  for (const auto& p : patterns) {
+    const std::string pat = replace_all(as_string(w, p, "scenarios.files"), "{map}", map.name);
+    const auto files = match_files(w, p, "scenarios.files (map '" + map.name + "')",
+                                   expand_path(w, p, "scenarios.files", pat));
+    for (const auto& file : files)
+      if (seen.insert(file).second) out.push_back(SweepScenario{file, false, 0, 0});
+  }
+  if (n["first"]) {
+    const int first = as_positive_int(w, n["first"], "scenarios.first");
+    if (int(out.size()) < first)
+      fail(w, n["first"],
+           fmt::format("'scenarios.first' asks for {} scenarios of map '{}', "
+                       "but only {} files match",
+                       first, map.name, out.size()));
+    out.resize(size_t(first));
+  }
+  for (const auto& s : out) {
+    const int have = scenario_agents(s.path);
+    if (have < max_agents)
+      fail(w, n,
+           fmt::format("map '{}': scenario '{}' has {} agents, but 'agents' asks for {}", map.name,
+                       s.path, have, max_agents));
+  }
+  return out;
+}
+
+// `scenarios: {generate: random, ...}`: `count` scenarios the sweep writes itself.
+std::vector<SweepScenario> generated_scenarios_for(const ScenarioRule& rule, const SweepMap& map,
+                                                   int max_agents) {
+  const Where& w = rule.where;
+  const YAML::Node& n = rule.node;
+  if (n["first"]) fail(w, n["first"], "'scenarios.first' only applies to 'files'");
+  const std::string kind = as_string(w, n["generate"], "scenarios.generate");
+  if (kind != "random")
+    fail(w, n["generate"],
+         fmt::format("'scenarios.generate': unknown generator '{}'; available: random", kind));
+  const int count = n["count"] ? as_positive_int(w, n["count"], "scenarios.count") : 1;
+  const long long seed = n["seed"] ? as_int(w, n["seed"], "scenarios.seed") : 0;
+  if (seed < 0) type_fail(w, n["seed"], "scenarios.seed", "a non-negative int");
+  const int agents = n["agents"] ? as_positive_int(w, n["agents"], "scenarios.agents") : max_agents;
+  if (agents < max_agents)
+    fail(w, n["agents"],
+         fmt::format("'scenarios.agents' is {}, but 'agents' asks for {}", agents, max_agents));
+  std::vector<SweepScenario> out;
+  for (int k = 0; k < count; ++k) {
+    const uint64_t s = uint64_t(seed) + uint64_t(k);
+    out.push_back(SweepScenario{fmt::format("scens/{}-gen-{}.scen", map.name, s), true, s, agents});
+  }
+  return out;
+}
+
 std::vector<SweepScenario> scenarios_for(const ScenarioRule& rule, const SweepMap& map) {
   const Where& w = rule.where;
   const YAML::Node& n = rule.node;
   require_map(w, n, "scenarios");
   check_keys(w, n, "'scenarios'", {"files", "first", "generate", "count", "seed", "agents"});
-  std::vector<SweepScenario> out;
   const int max_agents = *std::max_element(map.agents.begin(), map.agents.end());
   if (n["files"] && n["generate"])
     fail(w, n, "'scenarios' takes either 'files' or 'generate', not both");
-  if (n["files"]) {
-    for (const char* k : {"count", "seed", "agents"})
-      if (n[k]) fail(w, n[k], fmt::format("'scenarios.{}' only applies to 'generate'", k));
-    std::vector<YAML::Node> patterns;
-    const auto f = n["files"];
-    if (f.IsScalar()) {
-      patterns.push_back(f);
-    } else {
-      require_list(w, f, "scenarios.files");
-      for (const auto& p : f) patterns.push_back(p);
-    }
-    std::set<std::string> seen;
-    for (const auto& p : patterns) {
-      const std::string pat = replace_all(as_string(w, p, "scenarios.files"), "{map}", map.name);
-      const auto files = match_files(w, p, "scenarios.files (map '" + map.name + "')",
-                                     expand_path(w, p, "scenarios.files", pat));
-      for (const auto& file : files)
-        if (seen.insert(file).second) out.push_back(SweepScenario{file, false, 0, 0});
-    }
-    if (n["first"]) {
-      const int first = as_positive_int(w, n["first"], "scenarios.first");
-      if (int(out.size()) < first)
-        fail(w, n["first"],
-             fmt::format("'scenarios.first' asks for {} scenarios of map '{}', "
-                         "but only {} files match",
-                         first, map.name, out.size()));
-      out.resize(size_t(first));
-    }
-    for (const auto& s : out) {
-      const int have = scenario_agents(s.path);
-      if (have < max_agents)
-        fail(w, n,
-             fmt::format("map '{}': scenario '{}' has {} agents, but 'agents' asks for {}",
-                         map.name, s.path, have, max_agents));
-    }
-  } else if (n["generate"]) {
-    if (n["first"]) fail(w, n["first"], "'scenarios.first' only applies to 'files'");
-    const std::string kind = as_string(w, n["generate"], "scenarios.generate");
-    if (kind != "random")
-      fail(w, n["generate"],
-           fmt::format("'scenarios.generate': unknown generator '{}'; available: random", kind));
-    const int count = n["count"] ? as_positive_int(w, n["count"], "scenarios.count") : 1;
-    const long long seed = n["seed"] ? as_int(w, n["seed"], "scenarios.seed") : 0;
-    if (seed < 0) type_fail(w, n["seed"], "scenarios.seed", "a non-negative int");
-    const int agents =
-        n["agents"] ? as_positive_int(w, n["agents"], "scenarios.agents") : max_agents;
-    if (agents < max_agents)
-      fail(w, n["agents"],
-           fmt::format("'scenarios.agents' is {}, but 'agents' asks for {}", agents, max_agents));
-    for (int k = 0; k < count; ++k) {
-      const uint64_t s = uint64_t(seed) + uint64_t(k);
-      out.push_back(
-          SweepScenario{fmt::format("scens/{}-gen-{}.scen", map.name, s), true, s, agents});
-    }
-  } else {
-    fail(w, n, "'scenarios' needs 'files' (paths or globs) or 'generate: random'");
-  }
-  return out;
+  if (n["files"]) return scenario_files_for(rule, map, max_agents);
+  if (n["generate"]) return generated_scenarios_for(rule, map, max_agents);
+  fail(w, n, "'scenarios' needs 'files' (paths or globs) or 'generate: random'");
 }
 
 SweepGeneratedMap generator_of(const Where& w, const YAML::Node& n, std::string& name) {
@@ -426,82 +379,95 @@ void check_name(const Where& w, const YAML::Node& n, const std::string& name) {
     fail(w, n, fmt::format("bad map name '{}': must be non-empty without '/' or spaces", name));
 }
 
-std::vector<SweepPlannerEntry> planners_of(const Where& w, const YAML::Node& list) {
-  require_list(w, list, "planners");
-  std::vector<SweepPlannerEntry> out;
-  for (size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node n = list[i];
-    const std::string key = fmt::format("planners[{}]", i);
-    require_map(w, n, key);
-    check_keys(w, n, "'" + key + "'",
-               {"planner", "label", "params", "budget", "time_limit_s", "threads"});
-    SweepPlannerEntry e;
-    e.where = at(w, n);
-    e.index = int(i);
-    if (!n["planner"]) fail(w, n, fmt::format("'{}' needs 'planner' (a registered name)", key));
-    e.planner = as_string(w, n["planner"], key + ".planner");
-    e.label = n["label"] ? as_string(w, n["label"], key + ".label") : e.planner;
-    if (e.label.empty()) fail(w, n["label"], fmt::format("'{}.label' is empty", key));
-    if (n["params"] && !n["params"].IsNull()) {
-      require_map(w, n["params"], key + ".params");
-      std::vector<std::pair<std::string, YAML::Node>> flat;
-      flatten_yaml(n["params"], "", flat);
-      for (auto& [k, v] : flat) {
-        SweepParam p;
-        p.key = k;
-        p.where = at(w, v);
-        if (v.IsSequence()) {
-          const std::string pk = key + ".params." + k;
-          require_list(w, v, pk);
-          for (size_t j = 0; j < v.size(); ++j) {
-            if (!v[j].IsScalar())
-              type_fail(w, v[j], fmt::format("{}[{}]", pk, j), "a scalar (one swept value)");
-            p.values.push_back(v[j]);
-          }
-          p.swept = true;
-        } else {
-          p.values.push_back(v);
-        }
-        e.params.push_back(std::move(p));
+// `planners[i].params`: each key flat and dotted; a list is swept, a scalar is one value.
+std::vector<SweepParam> entry_params(const Where& w, const YAML::Node& params,
+                                     const std::string& key) {
+  require_map(w, params, key + ".params");
+  std::vector<std::pair<std::string, YAML::Node>> flat;
+  flatten_yaml(params, "", flat);
+  std::vector<SweepParam> out;
+  for (auto& [k, v] : flat) {
+    SweepParam p;
+    p.key = k;
+    p.where = at(w, v);
+    if (v.IsSequence()) {
+      const std::string pk = key + ".params." + k;
+      require_list(w, v, pk);
+      for (size_t j = 0; j < v.size(); ++j) {
+        if (!v[j].IsScalar())
+          type_fail(w, v[j], fmt::format("{}[{}]", pk, j), "a scalar (one swept value)");
+        p.values.push_back(v[j]);
       }
+      p.swept = true;
+    } else {
+      p.values.push_back(v);
     }
-    if (n["budget"]) {
-      const auto b = require_map(w, n["budget"], key + ".budget");
-      check_keys(w, b, "'" + key + ".budget'", {"match", "scale"});
-      if (!b["match"]) fail(w, b, fmt::format("'{}.budget' needs 'match: LABEL'", key));
-      e.budget_match = as_string(w, b["match"], key + ".budget.match");
-      if (b["scale"]) {
-        e.budget_scale = as_float(w, b["scale"], key + ".budget.scale");
-        if (!(e.budget_scale > 0))
-          type_fail(w, b["scale"], key + ".budget.scale", "a positive number");
-      }
-    }
-    if (n["time_limit_s"]) {
-      // With a budget, time_limit_s is the hard cap on the first solution.
-      e.time_limit_s = as_float(w, n["time_limit_s"], key + ".time_limit_s");
-      if (!(*e.time_limit_s > 0))
-        type_fail(w, n["time_limit_s"], key + ".time_limit_s", "a positive number");
-    }
-    if (n["threads"]) e.threads = as_positive_int(w, n["threads"], key + ".threads");
-    out.push_back(std::move(e));
+    out.push_back(std::move(p));
   }
-  // Labels name the series in results and are what budget.match refers to: unique.
-  for (size_t i = 0; i < out.size(); ++i)
+  return out;
+}
+
+// `planners[i].budget: {match: LABEL, scale: X}`.
+void entry_budget(const Where& w, const YAML::Node& budget, const std::string& key,
+                  SweepPlannerEntry& e) {
+  const auto b = require_map(w, budget, key + ".budget");
+  check_keys(w, b, "'" + key + ".budget'", {"match", "scale"});
+  if (!b["match"]) fail(w, b, fmt::format("'{}.budget' needs 'match: LABEL'", key));
+  e.budget_match = as_string(w, b["match"], key + ".budget.match");
+  if (b["scale"]) {
+    e.budget_scale = as_float(w, b["scale"], key + ".budget.scale");
+    if (!(e.budget_scale > 0)) type_fail(w, b["scale"], key + ".budget.scale", "a positive number");
+  }
+}
+
+SweepPlannerEntry planner_entry(const Where& w, const YAML::Node& n, size_t i) {
+  const std::string key = fmt::format("planners[{}]", i);
+  require_map(w, n, key);
+  check_keys(w, n, "'" + key + "'",
+             {"planner", "label", "params", "budget", "time_limit_s", "threads"});
+  SweepPlannerEntry e;
+  e.where = at(w, n);
+  e.index = int(i);
+  if (!n["planner"]) fail(w, n, fmt::format("'{}' needs 'planner' (a registered name)", key));
+  e.planner = as_string(w, n["planner"], key + ".planner");
+  e.label = n["label"] ? as_string(w, n["label"], key + ".label") : e.planner;
+  if (e.label.empty()) fail(w, n["label"], fmt::format("'{}.label' is empty", key));
+  if (n["params"] && !n["params"].IsNull()) e.params = entry_params(w, n["params"], key);
+  if (n["budget"]) entry_budget(w, n["budget"], key, e);
+  if (n["time_limit_s"]) {
+    // With a budget, time_limit_s is the hard cap on the first solution.
+    e.time_limit_s = as_float(w, n["time_limit_s"], key + ".time_limit_s");
+    if (!(*e.time_limit_s > 0))
+      type_fail(w, n["time_limit_s"], key + ".time_limit_s", "a positive number");
+  }
+  if (n["threads"]) e.threads = as_positive_int(w, n["threads"], key + ".threads");
+  return e;
+}
+
+// Labels name the series in results and are what budget.match refers to: unique.
+void check_unique_labels(const Where& w, const YAML::Node& list,
+                         const std::vector<SweepPlannerEntry>& entries) {
+  for (size_t i = 0; i < entries.size(); ++i)
     for (size_t j = 0; j < i; ++j)
-      if (out[i].label == out[j].label)
+      if (entries[i].label == entries[j].label)
         fail(w, list[i],
              fmt::format("planners[{}] and planners[{}] share the label '{}'; give "
                          "each entry its own 'label'",
-                         j, i, out[i].label));
-  for (size_t i = 0; i < out.size(); ++i) {
-    const auto& e = out[i];
+                         j, i, entries[i].label));
+}
+
+// Every budget.match names another entry, and one with a fixed time limit.
+void check_budget_matches(const Where& w, const YAML::Node& list,
+                          const std::vector<SweepPlannerEntry>& entries) {
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const auto& e = entries[i];
     if (e.budget_match.empty()) continue;
     const YAML::Node m = list[i]["budget"]["match"];
-    const auto it = std::find_if(out.begin(), out.end(),
+    const auto it = std::find_if(entries.begin(), entries.end(),
                                  [&](const auto& o) { return o.label == e.budget_match; });
-    if (it == out.end()) {
+    if (it == entries.end()) {
       std::string labels;
-      for (const auto& o : out) labels += (labels.empty() ? "" : ", ") + o.label;
+      for (const auto& o : entries) labels += (labels.empty() ? "" : ", ") + o.label;
       fail(w, m,
            fmt::format("'planners[{}].budget.match': no planner entry labelled '{}'; "
                        "labels: {}",
@@ -514,7 +480,355 @@ std::vector<SweepPlannerEntry> planners_of(const Where& w, const YAML::Node& lis
                        "match a planner with a fixed time limit",
                        i, e.budget_match));
   }
+}
+
+std::vector<SweepPlannerEntry> planners_of(const Where& w, const YAML::Node& list) {
+  require_list(w, list, "planners");
+  std::vector<SweepPlannerEntry> out;
+  for (size_t i = 0; i < list.size(); ++i) out.push_back(planner_entry(w, list[i], i));
+  check_unique_labels(w, list, out);
+  check_budget_matches(w, list, out);
   return out;
+}
+
+// The maps one entry of `maps` names: a path or glob, {path, name}, or {generate, ...}. Their
+// agents and scenarios are filled in later (map_with_runs).
+std::vector<SweepMap> maps_of_entry(const Where& w, const YAML::Node& n, const std::string& key) {
+  std::vector<SweepMap> found;
+  if (n.IsScalar()) {
+    for (const auto& f : match_files(w, n, key, expand_path(w, n, key, n.Scalar())))
+      found.push_back(SweepMap{fs::path(f).stem().string(), f, std::nullopt, {}, {}, at(w, n)});
+  } else if (n.IsMap()) {
+    if (n["path"] && n["generate"])
+      fail(w, n, fmt::format("'{}' takes 'path' or 'generate', not both", key));
+    std::string name = n["name"] ? as_string(w, n["name"], key + ".name") : "";
+    if (n["path"]) {
+      check_keys(w, n, "'" + key + "'", {"path", "name", "scenarios", "agents"});
+      const auto files = match_files(
+          w, n["path"], key + ".path",
+          expand_path(w, n["path"], key + ".path", as_string(w, n["path"], key + ".path")));
+      if (!name.empty() && files.size() > 1)
+        fail(w, n["name"],
+             fmt::format("'{}.name' names one map, but the path matches {}", key, files.size()));
+      for (const auto& f : files)
+        found.push_back(SweepMap{
+            name.empty() ? fs::path(f).stem().string() : name, f, std::nullopt, {}, {}, at(w, n)});
+    } else if (n["generate"]) {
+      SweepMap m;
+      m.generate = generator_of(w, n, name);
+      m.name = name;
+      m.path = "maps/" + name + ".map";
+      m.where = at(w, n);
+      found.push_back(std::move(m));
+    } else {
+      fail(w, n, fmt::format("'{}' needs 'path' (a file or glob) or 'generate'", key));
+    }
+  } else {
+    type_fail(w, n, key, "a path, a glob or a map");
+  }
+  return found;
+}
+
+// The top-level `agents` and `scenarios`: what a map entry without its own uses.
+struct MapDefaults {
+  std::vector<int> agents;                // empty: none given
+  std::optional<ScenarioRule> scenarios;  // none given
+};
+
+// Fills in a map's agent counts and scenarios: its entry's own, else the defaults.
+void add_agents_and_scenarios(SweepMap& m, const Where& w, const YAML::Node& entry,
+                              const std::string& key, const MapDefaults& defaults) {
+  // Copies, not assignments: yaml-cpp throws when an undefined node is assigned.
+  const YAML::Node empty(YAML::NodeType::Map);
+  const YAML::Node own_scen =
+      entry.IsMap() ? YAML::Node(entry["scenarios"]) : YAML::Node(empty["none"]);
+  const YAML::Node own_agents =
+      entry.IsMap() ? YAML::Node(entry["agents"]) : YAML::Node(empty["none"]);
+  if (own_agents) {
+    m.agents = int_values(w, own_agents, key + ".agents");
+  } else if (!defaults.agents.empty()) {
+    m.agents = defaults.agents;
+  } else {
+    fail(w, entry,
+         fmt::format("map '{}' has no agent counts: give 'agents' at the top or in "
+                     "the map entry",
+                     m.name));
+  }
+  if (own_scen)
+    m.scenarios = scenarios_for(ScenarioRule{w, own_scen}, m);
+  else if (defaults.scenarios)
+    m.scenarios = scenarios_for(*defaults.scenarios, m);
+  else
+    fail(w, entry,
+         fmt::format("map '{}' has no scenarios: give 'scenarios' at the top or in "
+                     "the map entry",
+                     m.name));
+}
+
+// ---- the top-level keys -----------------------------------------------------------------
+
+// One top-level key after layering: its value (undefined when no layer has it) and its file.
+struct TopValue {
+  YAML::Node node;
+  const Where* where = nullptr;
+  explicit operator bool() const { return bool(node); }
+};
+
+// The top-level keys as the layers leave them: later layers (the including file) replace
+// earlier ones key by key, whole values.
+class TopLevel {
+ public:
+  TopLevel(const Where& top_where, const YAML::Node& top_root)
+      : top_where_(&top_where), top_root_(top_root) {}
+
+  void set(const std::string& key, const YAML::Node& value, const Where& where) {
+    if (!values_.count(key)) order_.push_back(key);
+    values_[key] = TopValue{value, &where};
+  }
+  void erase(const std::string& key) {
+    if (values_.erase(key) > 0) order_.erase(std::find(order_.begin(), order_.end(), key));
+  }
+  TopValue get(const std::string& key) const {
+    if (auto it = values_.find(key); it != values_.end()) return it->second;
+    // A missing key of a const map is an undefined node, which tests false.
+    const YAML::Node empty(YAML::NodeType::Map);
+    return TopValue{empty["missing"], top_where_};
+  }
+  // The merged map, keys in the order they first appear, for the snapshot.
+  YAML::Node merged() const {
+    YAML::Node m(YAML::NodeType::Map);
+    for (const auto& k : order_) m[k] = values_.at(k).node;
+    return m;
+  }
+  // A required key that no layer gives: the message names the top file.
+  [[noreturn]] void fail_missing(const std::string& msg) const {
+    fail(*top_where_, top_root_, msg);
+  }
+
+ private:
+  const Where* top_where_;
+  YAML::Node top_root_;
+  std::map<std::string, TopValue> values_;
+  std::vector<std::string> order_;
+};
+
+void parse_name(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (v) cfg.name = as_string(*v.where, v.node, "name");
+}
+
+void parse_time_limit(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (!v) return;
+  cfg.time_limit_s = as_float(*v.where, v.node, "time_limit_s");
+  if (!(cfg.time_limit_s > 0)) type_fail(*v.where, v.node, "time_limit_s", "a positive number");
+}
+
+void parse_threads(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (v) cfg.threads = as_positive_int(*v.where, v.node, "threads");
+}
+
+void parse_isolation(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (!v) return;
+  cfg.isolation = as_string(*v.where, v.node, "isolation");
+  if (cfg.isolation != "none" && cfg.isolation != "process")
+    type_fail(*v.where, v.node, "isolation", "'none' or 'process'");
+}
+
+void parse_memory_limit(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (!v) return;
+  const long long mb = as_int(*v.where, v.node, "memory_limit_mb");
+  if (mb < 0) type_fail(*v.where, v.node, "memory_limit_mb", "a non-negative int");
+  cfg.memory_limit_mb = int(mb);
+}
+
+void parse_horizons(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (v) cfg.horizons = int_values(*v.where, v.node, "horizons");
+}
+
+// `seeds: {from, count}` or `seeds: [s, ...]`.
+std::vector<uint64_t> seeds_of(const Where& w, const YAML::Node& s) {
+  std::vector<uint64_t> out;
+  if (s.IsMap()) {
+    check_keys(w, s, "'seeds'", {"from", "count"});
+    if (!s["count"]) fail(w, s, "'seeds' range needs 'count' (and optionally 'from')");
+    const long long from = s["from"] ? as_int(w, s["from"], "seeds.from") : 0;
+    if (from < 0) type_fail(w, s["from"], "seeds.from", "a non-negative int");
+    const int count = as_positive_int(w, s["count"], "seeds.count");
+    for (int i = 0; i < count; ++i) out.push_back(uint64_t(from + i));
+    return out;
+  }
+  if (s.IsScalar()) type_fail(w, s, "seeds", "a list of ints or {from, count}");
+  require_list(w, s, "seeds");
+  for (size_t i = 0; i < s.size(); ++i) {
+    const long long v = as_int(w, s[i], fmt::format("seeds[{}]", i));
+    if (v < 0) type_fail(w, s[i], fmt::format("seeds[{}]", i), "a non-negative int");
+    out.push_back(uint64_t(v));
+  }
+  return out;
+}
+
+// `seeds`, or `repeats: K` for seeds 0..K-1; neither is seed 0 alone.
+void parse_seeds(const TopValue& seeds, const TopLevel& top, SweepConfig& cfg) {
+  const TopValue repeats = top.get("repeats");
+  if (seeds && repeats)
+    fail(*repeats.where, repeats.node, "give either 'seeds' or 'repeats', not both");
+  if (repeats) {
+    const int k = as_positive_int(*repeats.where, repeats.node, "repeats");
+    for (int i = 0; i < k; ++i) cfg.seeds.push_back(uint64_t(i));
+  } else if (seeds) {
+    cfg.seeds = seeds_of(*seeds.where, seeds.node);
+  } else {
+    cfg.seeds.push_back(0);
+  }
+}
+
+void parse_planners(const TopValue& v, const TopLevel& top, SweepConfig& cfg) {
+  if (!v) top.fail_missing("missing key 'planners' (a list of planner entries)");
+  cfg.planners = planners_of(*v.where, v.node);
+}
+
+// `maps`, each with its agent counts and scenarios (its own or the top-level ones).
+void parse_maps(const TopValue& maps, const TopLevel& top, SweepConfig& cfg) {
+  MapDefaults defaults;
+  if (const TopValue agents = top.get("agents"); agents)
+    defaults.agents = int_values(*agents.where, agents.node, "agents");
+  if (const TopValue scen = top.get("scenarios"); scen)
+    defaults.scenarios = ScenarioRule{*scen.where, scen.node};
+  if (!maps) top.fail_missing("missing key 'maps' (a list of maps)");
+  const Where& w = *maps.where;
+  require_list(w, maps.node, "maps");
+  std::map<std::string, std::string> names;  // name -> where
+  for (size_t i = 0; i < maps.node.size(); ++i) {
+    const YAML::Node n = maps.node[i];
+    const std::string key = fmt::format("maps[{}]", i);
+    for (auto& m : maps_of_entry(w, n, key)) {
+      check_name(w, n, m.name);
+      if (auto it = names.find(m.name); it != names.end())
+        fail(w, n,
+             fmt::format("map '{}' appears twice (also at {}); give one a 'name'", m.name,
+                         it->second));
+      names[m.name] = m.where;
+      add_agents_and_scenarios(m, w, n, key, defaults);
+      cfg.maps.push_back(std::move(m));
+    }
+  }
+}
+
+using TopKeyParser = void (*)(const TopValue& value, const TopLevel& top, SweepConfig& cfg);
+
+// When a key is read. Settings come first, then the sweep's axes, the planners, and last the
+// maps, which glob and read files and take the top-level agents and scenarios as defaults; so
+// a file with several mistakes is always told about the same one first.
+enum class Pass { kSettings, kAxes, kPlanners, kMaps };
+
+struct TopKey {
+  const char* key;
+  Pass pass;
+  TopKeyParser parse;  // nullptr: read by another key's parser (or while layering)
+};
+
+// Every top-level key, in the order the documentation gives them (and "accepted:" lists them).
+constexpr TopKey kTopKeys[] = {
+    {"include", Pass::kSettings, nullptr},  // followed while the layers are read
+    {"name", Pass::kSettings, parse_name},
+    {"maps", Pass::kMaps, parse_maps},
+    {"scenarios", Pass::kMaps, nullptr},  // the maps' default: read by parse_maps
+    {"agents", Pass::kMaps, nullptr},     // likewise
+    {"horizons", Pass::kAxes, parse_horizons},
+    {"seeds", Pass::kAxes, parse_seeds},
+    {"repeats", Pass::kAxes, nullptr},  // the other spelling of seeds: read by parse_seeds
+    {"time_limit_s", Pass::kSettings, parse_time_limit},
+    {"threads", Pass::kSettings, parse_threads},
+    {"isolation", Pass::kSettings, parse_isolation},
+    {"memory_limit_mb", Pass::kSettings, parse_memory_limit},
+    {"planners", Pass::kPlanners, parse_planners},
+};
+
+const std::vector<std::string>& top_key_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const TopKey& k : kTopKeys) out.emplace_back(k.key);
+    return out;
+  }();
+  return names;
+}
+
+void parse_top_level(const TopLevel& top, SweepConfig& cfg) {
+  for (const Pass pass : {Pass::kSettings, Pass::kAxes, Pass::kPlanners, Pass::kMaps})
+    for (const TopKey& k : kTopKeys)
+      if (k.pass == pass && k.parse) k.parse(top.get(k.key), top, cfg);
+}
+
+// ---- include layering -------------------------------------------------------------------
+
+struct Layer {
+  Where where;
+  YAML::Node root;
+};
+
+YAML::Node load_yaml(const std::string& text, const std::string& shown) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(fmt::format("{}:{}: YAML syntax error: {}", shown, e.mark.line + 1, e.msg));
+  }
+}
+
+// Appends the layers of the files `text` includes (depth first), then its own.
+void collect_layers(const std::string& text, const Where& where, std::vector<std::string>& chain,
+                    std::vector<Layer>& layers, std::vector<std::string>& files) {
+  YAML::Node root = load_yaml(text, where.file);
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) fail(where, root, "a sweep configuration must be a map of keys");
+  check_keys(where, root, "the sweep configuration", top_key_names());
+  if (const auto inc = root["include"]) {
+    std::vector<YAML::Node> items;
+    if (inc.IsScalar()) {
+      items.push_back(inc);
+    } else if (inc.IsSequence()) {
+      for (const auto& i : inc) items.push_back(i);
+    } else {
+      type_fail(where, inc, "include", "a file name or a list of them");
+    }
+    for (const auto& item : items) {
+      const std::string path =
+          expand_path(where, item, "include", as_string(where, item, "include"));
+      std::error_code ec;
+      if (!fs::is_regular_file(path, ec))
+        fail(where, item, fmt::format("bad include '{}': no such file '{}'", item.Scalar(), path));
+      const std::string canon = fs::weakly_canonical(path, ec).string();
+      if (std::find(chain.begin(), chain.end(), canon) != chain.end())
+        fail(where, item, fmt::format("bad include '{}': include cycle", item.Scalar()));
+      std::ifstream in(path);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      chain.push_back(canon);
+      // Shown relative to the working directory when it is below it, as the top file is.
+      const fs::path rel = fs::path(path).lexically_proximate(fs::current_path());
+      const std::string shown = rel.empty() || *rel.begin() == ".." ? path : rel.string();
+      collect_layers(ss.str(), Where{shown, fs::path(path).parent_path().string()}, chain, layers,
+                     files);
+      chain.pop_back();
+    }
+  }
+  layers.push_back(Layer{where, root});
+  files.push_back(where.file);
+}
+
+// The layers must outlive the result: it points to their Where.
+TopLevel merge_layers(const std::vector<Layer>& layers) {
+  TopLevel top(layers.back().where, layers.back().root);
+  for (const auto& l : layers)
+    for (const auto& kv : l.root) {
+      const std::string k = kv.first.Scalar();
+      if (k == "include") continue;
+      // seeds and repeats are two spellings of one setting: a later layer's one replaces both.
+      if (k == "seeds" || k == "repeats") {
+        const std::string other = k == "seeds" ? "repeats" : "seeds";
+        if (const TopValue o = top.get(other); o && o.where != &l.where) top.erase(other);
+      }
+      top.set(k, kv.second, l.where);
+    }
+  return top;
 }
 
 }  // namespace
@@ -528,167 +842,9 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& sourc
   std::error_code ec;
   chain.push_back(fs::weakly_canonical(source_name, ec).string());
   collect_layers(text, Where{source_name, base_dir}, chain, layers, cfg.includes);
-
-  // Later layers (the including file) replace earlier ones key by key, whole values.
-  std::map<std::string, std::pair<YAML::Node, const Where*>> top;
-  std::vector<std::string> order;
-  for (const auto& l : layers)
-    for (const auto& kv : l.root) {
-      const std::string k = kv.first.Scalar();
-      if (k == "include") continue;
-      // seeds and repeats are two spellings of one setting: a later layer's one replaces both.
-      if (k == "seeds" || k == "repeats") {
-        const std::string other = k == "seeds" ? "repeats" : "seeds";
-        if (auto it = top.find(other); it != top.end() && it->second.second != &l.where) {
-          top.erase(it);
-          order.erase(std::find(order.begin(), order.end(), other));
-        }
-      }
-      if (!top.count(k)) order.push_back(k);
-      top[k] = {kv.second, &l.where};
-    }
-  cfg.merged = YAML::Node(YAML::NodeType::Map);
-  for (const auto& k : order) cfg.merged[k] = top[k].first;
-  const Where& top_where = layers.back().where;
-  auto get = [&](const std::string& k) -> std::pair<YAML::Node, const Where*> {
-    auto it = top.find(k);
-    if (it != top.end()) return it->second;
-    // A missing key of a const map is an undefined node, which tests false.
-    const YAML::Node empty(YAML::NodeType::Map);
-    return std::pair<YAML::Node, const Where*>{empty["missing"], &top_where};
-  };
-
-  if (auto [n, w] = get("name"); n) cfg.name = as_string(*w, n, "name");
-  if (auto [n, w] = get("time_limit_s"); n) {
-    cfg.time_limit_s = as_float(*w, n, "time_limit_s");
-    if (!(cfg.time_limit_s > 0)) type_fail(*w, n, "time_limit_s", "a positive number");
-  }
-  if (auto [n, w] = get("threads"); n) cfg.threads = as_positive_int(*w, n, "threads");
-  if (auto [n, w] = get("isolation"); n) {
-    cfg.isolation = as_string(*w, n, "isolation");
-    if (cfg.isolation != "none" && cfg.isolation != "process")
-      type_fail(*w, n, "isolation", "'none' or 'process'");
-  }
-  if (auto [n, w] = get("memory_limit_mb"); n) {
-    const long long v = as_int(*w, n, "memory_limit_mb");
-    if (v < 0) type_fail(*w, n, "memory_limit_mb", "a non-negative int");
-    cfg.memory_limit_mb = int(v);
-  }
-  if (auto [n, w] = get("horizons"); n) cfg.horizons = int_values(*w, n, "horizons");
-  {
-    auto [s, sw] = get("seeds");
-    auto [r, rw] = get("repeats");
-    if (s && r) fail(*rw, r, "give either 'seeds' or 'repeats', not both");
-    if (r) {
-      const int k = as_positive_int(*rw, r, "repeats");
-      for (int i = 0; i < k; ++i) cfg.seeds.push_back(uint64_t(i));
-    } else if (s) {
-      if (s.IsMap()) {
-        check_keys(*sw, s, "'seeds'", {"from", "count"});
-        if (!s["count"]) fail(*sw, s, "'seeds' range needs 'count' (and optionally 'from')");
-        const long long from = s["from"] ? as_int(*sw, s["from"], "seeds.from") : 0;
-        if (from < 0) type_fail(*sw, s["from"], "seeds.from", "a non-negative int");
-        const int count = as_positive_int(*sw, s["count"], "seeds.count");
-        for (int i = 0; i < count; ++i) cfg.seeds.push_back(uint64_t(from + i));
-      } else {
-        if (s.IsScalar()) type_fail(*sw, s, "seeds", "a list of ints or {from, count}");
-        require_list(*sw, s, "seeds");
-        for (size_t i = 0; i < s.size(); ++i) {
-          const long long v = as_int(*sw, s[i], fmt::format("seeds[{}]", i));
-          if (v < 0) type_fail(*sw, s[i], fmt::format("seeds[{}]", i), "a non-negative int");
-          cfg.seeds.push_back(uint64_t(v));
-        }
-      }
-    } else {
-      cfg.seeds.push_back(0);
-    }
-  }
-
-  auto [planners, pw] = get("planners");
-  if (!planners)
-    fail(top_where, layers.back().root, "missing key 'planners' (a list of planner entries)");
-  cfg.planners = planners_of(*pw, planners);
-
-  auto [agents, aw] = get("agents");
-  std::vector<int> default_agents;
-  if (agents) default_agents = int_values(*aw, agents, "agents");
-  auto [scen, scw] = get("scenarios");
-  auto [maps, mw] = get("maps");
-  if (!maps) fail(top_where, layers.back().root, "missing key 'maps' (a list of maps)");
-  require_list(*mw, maps, "maps");
-  std::map<std::string, std::string> names;  // name -> where
-  for (size_t i = 0; i < maps.size(); ++i) {
-    const YAML::Node n = maps[i];
-    const std::string key = fmt::format("maps[{}]", i);
-    std::vector<SweepMap> found;
-    // Copies, not assignments: yaml-cpp throws when an undefined node is assigned.
-    const YAML::Node empty(YAML::NodeType::Map);
-    YAML::Node own_scen = n.IsMap() ? YAML::Node(n["scenarios"]) : YAML::Node(empty["none"]);
-    YAML::Node own_agents = n.IsMap() ? YAML::Node(n["agents"]) : YAML::Node(empty["none"]);
-    if (n.IsScalar()) {
-      for (const auto& f : match_files(*mw, n, key, expand_path(*mw, n, key, n.Scalar())))
-        found.push_back(SweepMap{fs::path(f).stem().string(), f, std::nullopt, {}, {}, at(*mw, n)});
-    } else if (n.IsMap()) {
-      if (n["path"] && n["generate"])
-        fail(*mw, n, fmt::format("'{}' takes 'path' or 'generate', not both", key));
-      std::string name = n["name"] ? as_string(*mw, n["name"], key + ".name") : "";
-      if (n["path"]) {
-        check_keys(*mw, n, "'" + key + "'", {"path", "name", "scenarios", "agents"});
-        const auto files = match_files(
-            *mw, n["path"], key + ".path",
-            expand_path(*mw, n["path"], key + ".path", as_string(*mw, n["path"], key + ".path")));
-        if (!name.empty() && files.size() > 1)
-          fail(*mw, n["name"],
-               fmt::format("'{}.name' names one map, but the path matches {}", key, files.size()));
-        for (const auto& f : files)
-          found.push_back(SweepMap{name.empty() ? fs::path(f).stem().string() : name,
-                                   f,
-                                   std::nullopt,
-                                   {},
-                                   {},
-                                   at(*mw, n)});
-      } else if (n["generate"]) {
-        SweepMap m;
-        m.generate = generator_of(*mw, n, name);
-        m.name = name;
-        m.path = "maps/" + name + ".map";
-        m.where = at(*mw, n);
-        found.push_back(std::move(m));
-      } else {
-        fail(*mw, n, fmt::format("'{}' needs 'path' (a file or glob) or 'generate'", key));
-      }
-    } else {
-      type_fail(*mw, n, key, "a path, a glob or a map");
-    }
-    for (auto& m : found) {
-      check_name(*mw, n, m.name);
-      if (auto it = names.find(m.name); it != names.end())
-        fail(*mw, n,
-             fmt::format("map '{}' appears twice (also at {}); give one a 'name'", m.name,
-                         it->second));
-      names[m.name] = m.where;
-      if (own_agents) {
-        m.agents = int_values(*mw, own_agents, key + ".agents");
-      } else if (!default_agents.empty()) {
-        m.agents = default_agents;
-      } else {
-        fail(*mw, n,
-             fmt::format("map '{}' has no agent counts: give 'agents' at the top or in "
-                         "the map entry",
-                         m.name));
-      }
-      if (own_scen)
-        m.scenarios = scenarios_for(ScenarioRule{*mw, own_scen}, m);
-      else if (scen)
-        m.scenarios = scenarios_for(ScenarioRule{*scw, scen}, m);
-      else
-        fail(*mw, n,
-             fmt::format("map '{}' has no scenarios: give 'scenarios' at the top or in "
-                         "the map entry",
-                         m.name));
-      cfg.maps.push_back(std::move(m));
-    }
-  }
+  const TopLevel top = merge_layers(layers);
+  cfg.merged = top.merged();
+  parse_top_level(top, cfg);
   return cfg;
 }
 
