@@ -124,119 +124,159 @@ std::vector<SweepVariant> variants_of(const SweepConfig& cfg, const SweepPlanner
   return out;
 }
 
+// What expansion builds up, instance by instance.
+struct Expansion {
+  explicit Expansion(const SweepConfig& c) : cfg(c) {}
+
+  const SweepConfig& cfg;
+  fs::path out;  // generated maps and scenarios are written below it
+  SweepPlan plan;
+  std::vector<std::vector<size_t>> by_entry;  // planner entry -> its variants (plan.variants)
+  std::set<std::string> ids;                  // every run_id so far
+  uint64_t digest = kFnv1aOffset;
+};
+
+// Every entry's variants, in entry order.
+void add_variants(Expansion& x) {
+  x.by_entry.resize(x.cfg.planners.size());
+  for (const auto& e : x.cfg.planners)
+    for (auto& v : variants_of(x.cfg, e)) {
+      x.by_entry[size_t(e.index)].push_back(x.plan.variants.size());
+      x.plan.variants.push_back(std::move(v));
+    }
+}
+
+// Two entries must not produce the same (label, horizon): results could not tell them apart.
+void check_variant_labels(const Expansion& x) {
+  std::map<std::pair<std::string, int>, int> seen;  // (label, horizon) -> entry
+  for (const auto& v : x.plan.variants) {
+    const auto key = std::make_pair(v.label, v.horizon.value_or(-1));
+    if (auto it = seen.find(key); it != seen.end() && it->second != v.entry) {
+      const auto& e = x.cfg.planners[size_t(v.entry)];
+      throw Error(
+          fmt::format("{}: planners[{}] and planners[{}] both produce runs labelled "
+                      "'{}'; make the labels distinct",
+                      e.where, it->second, v.entry, v.label));
+    }
+    seen[key] = v.entry;
+  }
+}
+
+// One instance of the product: map, scenario, agent count, seed.
+struct SweepInstance {
+  const SweepMap& map;
+  const SweepScenario& scen;
+  int agents;
+  uint64_t seed;
+};
+
+SweepRun make_run(const Expansion& x, const SweepInstance& inst, size_t vi) {
+  const auto place = [&](const std::string& p, bool generated) {
+    return generated ? (x.out / p).lexically_normal().string() : p;
+  };
+  const SweepVariant& v = x.plan.variants[vi];
+  const SweepPlannerEntry& e = x.cfg.planners[size_t(v.entry)];
+  SweepRun r;
+  r.spec.planner = e.planner;
+  r.spec.label = v.label;
+  r.spec.params = v.params;
+  r.spec.param_sources = v.sources;
+  r.spec.map_path = place(inst.map.path, inst.map.generate.has_value());
+  r.spec.scen_path = place(inst.scen.path, inst.scen.generated);
+  r.spec.agents = inst.agents;
+  r.spec.seed = inst.seed;
+  r.spec.threads = e.threads.value_or(x.cfg.threads);
+  r.spec.time_limit_s = e.time_limit_s.value_or(x.cfg.time_limit_s);
+  r.map_name = inst.map.name;
+  r.horizon = v.horizon;
+  r.entry = v.entry;
+  r.variant = vi;
+  r.budget_scale = e.budget_scale;
+  return r;
+}
+
+// The fixed-limit runs of one instance, each the first run of its own unit.
+std::vector<std::vector<SweepRun>> fixed_limit_units(const Expansion& x,
+                                                     const SweepInstance& inst) {
+  std::vector<std::vector<SweepRun>> units;
+  for (const auto& e : x.cfg.planners) {
+    if (!e.budget_match.empty()) continue;
+    for (size_t vi : x.by_entry[size_t(e.index)]) {
+      SweepRun r = make_run(x, inst, vi);
+      r.run_id = make_run_id(r.spec, x.plan.variants[vi].resolved);
+      units.push_back({std::move(r)});
+    }
+  }
+  return units;
+}
+
+// Adds every budget-matched variant to each unit whose first run has the label it matches.
+void add_matched_runs(const Expansion& x, const SweepInstance& inst,
+                      std::vector<std::vector<SweepRun>>& units) {
+  for (const auto& e : x.cfg.planners) {
+    if (e.budget_match.empty()) continue;
+    for (size_t vi : x.by_entry[size_t(e.index)]) {
+      const SweepVariant& v = x.plan.variants[vi];
+      for (auto& unit : units) {
+        const SweepVariant& mv = x.plan.variants[unit[0].variant];
+        const bool label_ok =
+            x.cfg.planners[size_t(mv.entry)].label == e.budget_match || mv.label == e.budget_match;
+        if (!label_ok) continue;
+        // A horizon-aware matched variant pairs with the run of its own horizon.
+        if (v.horizon && mv.horizon && *v.horizon != *mv.horizon) continue;
+        SweepRun r = make_run(x, inst, vi);
+        const std::string& mid = unit[0].run_id;
+        r.spec.budget_match = e.budget_match + "@" + mid;
+        r.spec.matched_run_id = mid;
+        r.run_id = make_run_id(r.spec, v.resolved);
+        unit.push_back(std::move(r));
+      }
+    }
+  }
+}
+
+// Appends the units to the plan; a run_id seen before means two entries ask for one run.
+void append_units(Expansion& x, std::vector<std::vector<SweepRun>>& units) {
+  for (auto& u : units) {
+    std::vector<size_t> idx;
+    const size_t first = x.plan.runs.size();
+    for (auto& r : u) {
+      if (!x.ids.insert(r.run_id).second)
+        throw Error(
+            fmt::format("{}: planners[{}] ('{}') repeats a run of another entry "
+                        "(same planner and parameters, run_id {}); remove one",
+                        x.cfg.planners[size_t(r.entry)].where, r.entry, r.spec.label, r.run_id));
+      x.digest = fnv1a(r.run_id + "\n", x.digest);
+      r.unit = x.plan.units.size();
+      idx.push_back(x.plan.runs.size());
+      x.plan.runs.push_back(std::move(r));
+    }
+    for (size_t k = 1; k < idx.size(); ++k) x.plan.runs[idx[k]].matched = first;
+    x.plan.units.push_back(std::move(idx));
+  }
+}
+
 }  // namespace
 
 SweepPlan expand_sweep(const SweepConfig& cfg, const std::string& out_dir) {
-  SweepPlan plan;
-  std::vector<std::vector<size_t>> by_entry(cfg.planners.size());
-  for (const auto& e : cfg.planners)
-    for (auto& v : variants_of(cfg, e)) {
-      by_entry[size_t(e.index)].push_back(plan.variants.size());
-      plan.variants.push_back(std::move(v));
-    }
-  {
-    std::map<std::pair<std::string, int>, int> seen;  // (label, horizon) -> entry
-    for (const auto& v : plan.variants) {
-      const auto key = std::make_pair(v.label, v.horizon.value_or(-1));
-      if (auto it = seen.find(key); it != seen.end() && it->second != v.entry) {
-        const auto& e = cfg.planners[size_t(v.entry)];
-        throw Error(
-            fmt::format("{}: planners[{}] and planners[{}] both produce runs labelled "
-                        "'{}'; make the labels distinct",
-                        e.where, it->second, v.entry, v.label));
-      }
-      seen[key] = v.entry;
-    }
-  }
-
-  const fs::path out = fs::absolute(out_dir.empty() ? fs::path(".") : fs::path(out_dir));
-  auto place = [&](const std::string& p, bool generated) {
-    return generated ? (out / p).lexically_normal().string() : p;
-  };
-  std::set<std::string> ids;
-  uint64_t digest = kFnv1aOffset;
-
-  auto make_run = [&](const SweepMap& m, const SweepScenario& s, int agents, uint64_t seed,
-                      size_t vi) {
-    const SweepVariant& v = plan.variants[vi];
-    const SweepPlannerEntry& e = cfg.planners[size_t(v.entry)];
-    SweepRun r;
-    r.spec.planner = e.planner;
-    r.spec.label = v.label;
-    r.spec.params = v.params;
-    r.spec.param_sources = v.sources;
-    r.spec.map_path = place(m.path, m.generate.has_value());
-    r.spec.scen_path = place(s.path, s.generated);
-    r.spec.agents = agents;
-    r.spec.seed = seed;
-    r.spec.threads = e.threads.value_or(cfg.threads);
-    r.spec.time_limit_s = e.time_limit_s.value_or(cfg.time_limit_s);
-    r.map_name = m.name;
-    r.horizon = v.horizon;
-    r.entry = v.entry;
-    r.variant = vi;
-    r.budget_scale = e.budget_scale;
-    return r;
-  };
-
+  Expansion x(cfg);
+  add_variants(x);
+  check_variant_labels(x);
+  x.out = fs::absolute(out_dir.empty() ? fs::path(".") : fs::path(out_dir));
   for (const auto& m : cfg.maps)
     for (int agents : m.agents)
       for (const auto& s : m.scenarios)
         for (uint64_t seed : cfg.seeds) {
           // The runs of one instance: fixed-limit runs first, each its own unit; then every
           // budget-matched variant once per run of the label it matches.
-          std::vector<std::vector<SweepRun>> units;
-          std::vector<size_t> unit_variant;
-          for (const auto& e : cfg.planners) {
-            if (!e.budget_match.empty()) continue;
-            for (size_t vi : by_entry[size_t(e.index)]) {
-              units.push_back({make_run(m, s, agents, seed, vi)});
-              units.back()[0].run_id =
-                  make_run_id(units.back()[0].spec, plan.variants[vi].resolved);
-              unit_variant.push_back(vi);
-            }
-          }
-          for (const auto& e : cfg.planners) {
-            if (e.budget_match.empty()) continue;
-            for (size_t vi : by_entry[size_t(e.index)]) {
-              const SweepVariant& v = plan.variants[vi];
-              for (size_t u = 0; u < units.size(); ++u) {
-                const SweepVariant& mv = plan.variants[unit_variant[u]];
-                const bool label_ok = cfg.planners[size_t(mv.entry)].label == e.budget_match ||
-                                      mv.label == e.budget_match;
-                if (!label_ok) continue;
-                // A horizon-aware matched variant pairs with the run of its own horizon.
-                if (v.horizon && mv.horizon && *v.horizon != *mv.horizon) continue;
-                SweepRun r = make_run(m, s, agents, seed, vi);
-                const std::string& mid = units[u][0].run_id;
-                r.spec.budget_match = e.budget_match + "@" + mid;
-                r.spec.matched_run_id = mid;
-                r.run_id = make_run_id(r.spec, v.resolved);
-                units[u].push_back(std::move(r));
-              }
-            }
-          }
-          for (auto& u : units) {
-            std::vector<size_t> idx;
-            const size_t first = plan.runs.size();
-            for (auto& r : u) {
-              if (!ids.insert(r.run_id).second)
-                throw Error(fmt::format(
-                    "{}: planners[{}] ('{}') repeats a run of another entry "
-                    "(same planner and parameters, run_id {}); remove one",
-                    cfg.planners[size_t(r.entry)].where, r.entry, r.spec.label, r.run_id));
-              digest = fnv1a(r.run_id + "\n", digest);
-              r.unit = plan.units.size();
-              idx.push_back(plan.runs.size());
-              plan.runs.push_back(std::move(r));
-            }
-            for (size_t k = 1; k < idx.size(); ++k) plan.runs[idx[k]].matched = first;
-            plan.units.push_back(std::move(idx));
-          }
+          const SweepInstance inst{m, s, agents, seed};
+          auto units = fixed_limit_units(x, inst);
+          add_matched_runs(x, inst, units);
+          append_units(x, units);
         }
-  if (plan.runs.empty()) throw Error(cfg.source + ": the sweep expands to no runs");
-  plan.digest = fmt::format("{:016x}", digest);
-  return plan;
+  if (x.plan.runs.empty()) throw Error(cfg.source + ": the sweep expands to no runs");
+  x.plan.digest = fmt::format("{:016x}", x.digest);
+  return std::move(x.plan);
 }
 
 std::vector<size_t> shard_units(const SweepPlan& plan, int index, int count) {
