@@ -7,8 +7,12 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <set>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <thread>
+#include <vector>
 
 #include "mapfbench/error.hpp"
 #include "mapfbench/harness/sweep_assets.hpp"
@@ -52,6 +56,127 @@ namespace {
 
 bool ok(const Json& r) { return r.value("success", false) && r.value("valid", false); }
 
+void write_snapshot(const SweepConfig& cfg, const SweepPlan& plan, const SweepOptions& o,
+                    size_t shard_units) {
+  Json inv = Json::object();
+  inv["command"] = o.command_line;
+  inv["jobs"] = o.jobs;
+  inv["shard"] = fmt::format("{}/{}", o.shard_index, o.shard_count);
+  inv["shard_units"] = shard_units;
+  write_sweep_snapshot(o.out_dir, cfg, plan, inv);
+}
+
+// The runs of the shard, and how many of them the store already holds.
+SweepSummary count_shard_runs(const SweepPlan& plan, const std::vector<size_t>& units,
+                              const SweepStore& store) {
+  SweepSummary sum;
+  for (size_t u : units)
+    for (size_t i : plan.units[u]) {
+      ++sum.planned;
+      if (store.contains(plan.runs[i].run_id)) ++sum.skipped;
+    }
+  // Records from another expansion are left in place (they never count as this sweep's runs).
+  if (store.size() > sum.skipped)
+    std::fprintf(stderr,
+                 "sweep: warning: %s holds %zu records that are not runs of this shard (was the "
+                 "config changed?)\n",
+                 store.path().c_str(), store.size() - sum.skipped);
+  return sum;
+}
+
+// What the workers of one sweep share: they take units from `next` until none is left or one
+// of them hit a fatal error.
+struct SweepWork {
+  SweepWork(const SweepConfig& c, const SweepPlan& p, const std::vector<size_t>& u, SweepStore& s,
+            SweepProgress& pr)
+      : cfg(c), plan(p), units(u), store(s), progress(pr) {}
+
+  const SweepConfig& cfg;
+  const SweepPlan& plan;
+  const std::vector<size_t>& units;  // the shard's, in plan order
+  SweepStore& store;
+  SweepProgress& progress;
+  std::atomic<size_t> next{0}, ran{0}, failed{0};
+  std::mutex fatal_mutex;
+  std::exception_ptr fatal;
+};
+
+// Sets the refinement budget of a matched run from its matched run's record; the error record
+// when there is no budget to match.
+std::optional<Json> apply_matched_budget(const SweepWork& w, SweepRun& run) {
+  const std::string& matched_id = w.plan.runs[*run.matched].run_id;
+  const auto m = w.store.find(matched_id);
+  try {
+    if (!m) throw Error("matched run " + matched_id + " has no record");
+    // The matched time bounds refinement only; time_limit_s stays the hard cap.
+    run.spec.refine_budget_s = matched_time_limit_s(run, *m);
+  } catch (const Error& e) {
+    return failure_record(run, w.plan.variants[run.variant], "error", e.what());
+  }
+  return std::nullopt;
+}
+
+// Runs one planned run (in a child under process isolation) and checks its time afterwards.
+Json record_of(const SweepWork& w, const SweepRun& planned,
+               std::shared_ptr<const Instance>& cache) {
+  SweepRun run = planned;
+  if (run.matched)
+    if (auto failed = apply_matched_budget(w, run)) return std::move(*failed);
+  const SweepVariant& variant = w.plan.variants[run.variant];
+  Json record;
+  if (w.cfg.isolation == "process") {
+    const double hard = run.spec.time_limit_s * 1.5 + 30.0;
+    record = run_in_child(run, variant, w.cfg.memory_limit_mb, hard);
+  } else {
+    record = run_in_process(run, variant, cache);
+  }
+  apply_overrun_check(record, run.spec.time_limit_s);
+  return record;
+}
+
+// The runs of one unit in order (a matched run first), each recorded before the next starts.
+void run_unit(SweepWork& w, size_t unit, std::shared_ptr<const Instance>& cache) {
+  for (size_t i : w.plan.units[unit]) {
+    const SweepRun& planned = w.plan.runs[i];
+    if (w.store.contains(planned.run_id)) continue;
+    const Json record = record_of(w, planned, cache);
+    w.store.append(record);
+    ++w.ran;
+    if (!ok(record)) ++w.failed;
+    w.progress.done(!ok(record));
+  }
+}
+
+void work(SweepWork& w) {
+  std::shared_ptr<const Instance> cache;
+  for (;;) {
+    const size_t k = w.next.fetch_add(1);
+    if (k >= w.units.size()) return;
+    {
+      std::lock_guard<std::mutex> lock(w.fatal_mutex);
+      if (w.fatal) return;
+    }
+    try {
+      run_unit(w, w.units[k], cache);
+    } catch (...) {
+      // Only the store can fail here (disk full, ...): stop every worker, keep what is written.
+      std::lock_guard<std::mutex> lock(w.fatal_mutex);
+      if (!w.fatal) w.fatal = std::current_exception();
+      return;
+    }
+  }
+}
+
+void run_workers(SweepWork& w, int jobs) {
+  if (jobs == 1) {
+    work(w);
+    return;
+  }
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back([&w] { work(w); });
+  for (auto& t : threads) t.join();
+}
+
 }  // namespace
 
 SweepSummary run_sweep(const SweepConfig& cfg, const SweepPlan& plan, const SweepOptions& o) {
@@ -64,99 +189,16 @@ SweepSummary run_sweep(const SweepConfig& cfg, const SweepPlan& plan, const Swee
   if (store.repaired_bytes() > 0)
     std::fprintf(stderr, "sweep: repaired %s: cut a torn last line (%zu bytes)\n",
                  store.path().c_str(), store.repaired_bytes());
-  {
-    Json inv = Json::object();
-    inv["command"] = o.command_line;
-    inv["jobs"] = o.jobs;
-    inv["shard"] = fmt::format("{}/{}", o.shard_index, o.shard_count);
-    inv["shard_units"] = units.size();
-    write_sweep_snapshot(o.out_dir, cfg, plan, inv);
-  }
-
-  SweepSummary sum;
-  std::set<std::string> in_shard;
-  for (size_t u : units)
-    for (size_t i : plan.units[u]) {
-      ++sum.planned;
-      in_shard.insert(plan.runs[i].run_id);
-      if (store.contains(plan.runs[i].run_id)) ++sum.skipped;
-    }
-  // Records from another expansion are left in place (they never count as this sweep's runs).
-  if (store.size() > sum.skipped)
-    std::fprintf(stderr,
-                 "sweep: warning: %s holds %zu records that are not runs of this shard (was the "
-                 "config changed?)\n",
-                 store.path().c_str(), store.size() - sum.skipped);
+  write_snapshot(cfg, plan, o, units.size());
+  SweepSummary sum = count_shard_runs(plan, units, store);
 
   SweepProgress progress(sum.planned - sum.skipped, sum.skipped, o.progress);
-  std::atomic<size_t> next{0}, ran{0}, failed{0};
-  std::exception_ptr fatal;
-  std::mutex fatal_mutex;
-  const bool isolate = cfg.isolation == "process";
-
-  auto worker = [&] {
-    std::shared_ptr<const Instance> cache;
-    for (;;) {
-      const size_t k = next.fetch_add(1);
-      if (k >= units.size()) return;
-      {
-        std::lock_guard<std::mutex> lock(fatal_mutex);
-        if (fatal) return;
-      }
-      try {
-        for (size_t i : plan.units[units[k]]) {
-          const SweepRun& planned = plan.runs[i];
-          if (store.contains(planned.run_id)) continue;
-          SweepRun run = planned;
-          const SweepVariant& variant = plan.variants[run.variant];
-          Json record;
-          bool have = false;
-          if (run.matched) {
-            const auto m = store.find(plan.runs[*run.matched].run_id);
-            try {
-              if (!m)
-                throw Error("matched run " + plan.runs[*run.matched].run_id + " has no record");
-              // The matched time bounds refinement only; time_limit_s stays the hard cap.
-              run.spec.refine_budget_s = matched_time_limit_s(run, *m);
-            } catch (const Error& e) {
-              record = failure_record(run, variant, "error", e.what());
-              have = true;
-            }
-          }
-          if (!have) {
-            if (isolate) {
-              const double hard = run.spec.time_limit_s * 1.5 + 30.0;
-              record = run_in_child(run, variant, cfg.memory_limit_mb, hard);
-            } else {
-              record = run_in_process(run, variant, cache);
-            }
-            apply_overrun_check(record, run.spec.time_limit_s);
-          }
-          store.append(record);
-          ++ran;
-          if (!ok(record)) ++failed;
-          progress.done(!ok(record));
-        }
-      } catch (...) {
-        // Only the store can fail here (disk full, ...): stop every worker, keep what is written.
-        std::lock_guard<std::mutex> lock(fatal_mutex);
-        if (!fatal) fatal = std::current_exception();
-        return;
-      }
-    }
-  };
-  const int jobs = std::max(1, std::min<int>(o.jobs, int(units.size())));
-  if (jobs == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-    for (auto& t : threads) t.join();
-  }
+  SweepWork w(cfg, plan, units, store, progress);
+  run_workers(w, std::max(1, std::min<int>(o.jobs, int(units.size()))));
   progress.finish();
-  if (fatal) std::rethrow_exception(fatal);
-  sum.ran = ran;
-  sum.failed = failed;
+  if (w.fatal) std::rethrow_exception(w.fatal);
+  sum.ran = w.ran;
+  sum.failed = w.failed;
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return sum;
 }
