@@ -122,6 +122,90 @@ Json error_record(const RunSpec& spec, const std::string& run_id, const std::str
   return r;
 }
 
+namespace {
+
+// What the planner returned under the harness's clock.
+struct TimedSolve {
+  PlanResult result;
+  double total_ms = 0;
+  std::string error;  // set when the planner threw
+};
+
+// Solves with the harness's threads and clock: the observer starts here, with the instance
+// already in memory, and a matched refinement budget starts at the first action.
+TimedSolve solve_timed(const RunSpec& spec, Planner& planner, const Instance& instance,
+                       Observer& obs) {
+  TimedSolve s;
+  // The harness owns the threads: the planner's TBB work runs inside this arena.
+  tbb::task_arena arena(std::max(1, spec.threads));
+  const Budget budget = Budget::seconds(spec.time_limit_s);
+  obs.restart();
+  if (spec.refine_budget_s) {
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(*spec.refine_budget_s));
+    obs.on_first_action = [&budget, until] {
+      budget.impose_deadline(std::max(Clock::now(), until));
+    };
+  }
+  try {
+    arena.execute([&] { s.result = planner.solve(instance, budget, obs); });
+  } catch (const std::exception& e) {
+    s.error = std::string("planner threw: ") + e.what();
+  }
+  s.total_ms = obs.elapsed_ms();
+  // The callback refers to this frame's budget.
+  obs.on_first_action = nullptr;
+  return s;
+}
+
+void record_times(Json& r, const TimedSolve& s, const Observer& obs) {
+  r["total_ms"] = s.total_ms;
+  if (obs.first_action_ms()) r["tnbe_ms"] = *obs.first_action_ms();
+  r["stats"] = s.result.stats.is_object() ? s.result.stats : Json::object();
+  if (!obs.improvements().empty()) {
+    Json imp = Json::array();
+    for (const auto& i : obs.improvements()) imp.push_back({i.ms, i.soc});
+    r["stats"]["improvements"] = imp;
+  }
+  if (!obs.step_ms().empty()) {
+    const auto st = summarize_steps(obs.step_ms());
+    r["step_ms_p50"] = st.p50;
+    r["step_ms_p99"] = st.p99;
+    r["step_ms_max"] = st.max;
+    r["stats"]["step_ms_mean"] = st.mean;
+  }
+}
+
+// Status, error and costs; a solution counts only once the independent validator accepts it.
+// Returns the solution when it is valid, else an empty one.
+Solution record_outcome(Json& r, TimedSolve& s, const Instance& instance, DistanceTable& dist) {
+  if (!s.error.empty()) {
+    r["status"] = "error";
+    r["error"] = s.error;
+    return {};
+  }
+  const PlanResult& result = s.result;
+  r["status"] = to_string(result.status);
+  r["steps"] = result.solution.empty() ? 0 : int(result.solution.size()) - 1;
+  if (result.status != Status::solved) {
+    r["error"] = result.message.empty() ? Json(to_string(result.status)) : Json(result.message);
+    return {};
+  }
+  if (auto v = validate(instance, result.solution)) {
+    r["status"] = "failed";
+    r["error"] = std::string("invalid solution (") + to_string(v->kind) + "): " + v->message;
+    return {};
+  }
+  const Metrics m = compute_metrics(instance, result.solution, &dist);
+  r["valid"] = true;
+  r["success"] = true;
+  r["soc"] = m.soc;
+  r["makespan"] = m.makespan;
+  return std::move(s.result.solution);
+}
+
+}  // namespace
+
 RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance) {
   ResolvedPlanner rp = resolve_planner(spec);
   const std::string run_id = make_run_id(spec, rp.params);
@@ -132,79 +216,17 @@ RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance
   RunOutcome out;
   out.instance = instance;
   Json r = base_record(spec, run_id, rp.params, rp.components);
-
-  PlanResult result;
   Observer obs;
-  double total_ms = 0;
-  std::string error;
-  {
-    // The harness owns the threads: the planner's TBB work runs inside this arena.
-    tbb::task_arena arena(std::max(1, spec.threads));
-    const Budget budget = Budget::seconds(spec.time_limit_s);
-    obs.restart();
-    if (spec.refine_budget_s) {
-      const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                            std::chrono::duration<double>(*spec.refine_budget_s));
-      obs.on_first_action = [&budget, until] {
-        budget.impose_deadline(std::max(Clock::now(), until));
-      };
-    }
-    try {
-      arena.execute([&] { result = rp.planner->solve(*instance, budget, obs); });
-    } catch (const std::exception& e) {
-      error = std::string("planner threw: ") + e.what();
-    }
-    total_ms = obs.elapsed_ms();
-  }
-
-  r["total_ms"] = total_ms;
-  if (obs.first_action_ms()) r["tnbe_ms"] = *obs.first_action_ms();
-  r["stats"] = result.stats.is_object() ? result.stats : Json::object();
-  if (!obs.improvements().empty()) {
-    Json imp = Json::array();
-    for (const auto& i : obs.improvements()) imp.push_back({i.ms, i.soc});
-    r["stats"]["improvements"] = imp;
-  }
-  if (!obs.step_ms().empty()) {
-    const auto s = summarize_steps(obs.step_ms());
-    r["step_ms_p50"] = s.p50;
-    r["step_ms_p99"] = s.p99;
-    r["step_ms_max"] = s.max;
-    r["stats"]["step_ms_mean"] = s.mean;
-  }
+  TimedSolve solved = solve_timed(spec, *rp.planner, *instance, obs);
+  record_times(r, solved, obs);
 
   DistanceTable dist(*instance->grid, instance->goals);
-  Metrics m;
-  compute_lower_bounds(*instance, dist, m);
-  r["soc_lb"] = m.soc_lb;
-  r["makespan_lb"] = m.makespan_lb;
+  Metrics bounds;
+  compute_lower_bounds(*instance, dist, bounds);
+  r["soc_lb"] = bounds.soc_lb;
+  r["makespan_lb"] = bounds.makespan_lb;
 
-  if (!error.empty()) {
-    r["status"] = "error";
-    r["error"] = error;
-  } else {
-    r["status"] = to_string(result.status);
-    r["steps"] = result.solution.empty() ? 0 : int(result.solution.size()) - 1;
-    if (result.status == Status::solved) {
-      if (auto v = validate(*instance, result.solution)) {
-        r["status"] = "failed";
-        r["error"] = std::string("invalid solution (") + to_string(v->kind) + "): " + v->message;
-      } else {
-        const auto costs = agent_costs(*instance, result.solution);
-        for (int c : costs) {
-          m.soc += c;
-          m.makespan = std::max(m.makespan, c);
-        }
-        r["valid"] = true;
-        r["success"] = true;
-        r["soc"] = m.soc;
-        r["makespan"] = m.makespan;
-        out.solution = std::move(result.solution);
-      }
-    } else {
-      r["error"] = result.message.empty() ? Json(to_string(result.status)) : Json(result.message);
-    }
-  }
+  out.solution = record_outcome(r, solved, *instance, dist);
   out.record = std::move(r);
   return out;
 }
