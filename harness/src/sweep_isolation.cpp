@@ -72,6 +72,87 @@ std::string signal_text(int sig) {
   return name ? fmt::format("signal {} (SIG{})", sig, name) : fmt::format("signal {}", sig);
 }
 
+// The child's side: run, send the record, and leave without running the parent's destructors.
+[[noreturn]] void run_child(int fd, pid_t parent, const SweepRun& run, const SweepVariant& variant,
+                            int memory_limit_mb) {
+  // If the sweep is killed (kill -9, a preempted Slurm task), its runs die with it instead of
+  // planning on for minutes and stealing cores from the resumed sweep's timings.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(1);
+  if (memory_limit_mb > 0) {
+    rlimit lim{};
+    lim.rlim_cur = lim.rlim_max = rlim_t(memory_limit_mb) * 1024 * 1024;
+    ::setrlimit(RLIMIT_AS, &lim);
+  }
+  std::shared_ptr<const Instance> cache;
+  Json r = run_in_process(run, variant, cache);
+  write_all(fd, r.dump());
+  ::close(fd);
+  ::_exit(0);
+}
+
+// What the parent got from a child: everything it wrote before EOF or the hard deadline.
+struct ChildAnswer {
+  std::string data;
+  bool killed = false;  // still running at the deadline: SIGKILLed
+  int status = 0;       // as waitpid reports it
+};
+
+// Reads the child's pipe until EOF, killing the child at `hard_limit_s`, then reaps it.
+ChildAnswer wait_for_child(pid_t pid, int fd, double hard_limit_s) {
+  ChildAnswer a;
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(hard_limit_s);
+  char buf[65536];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                          deadline - std::chrono::steady_clock::now())
+                          .count();
+    if (left <= 0) {
+      ::kill(pid, SIGKILL);
+      a.killed = true;
+      break;
+    }
+    pollfd p{fd, POLLIN, 0};
+    const int rc = ::poll(&p, 1, int(std::min<long long>(left, 1000)));
+    if (rc < 0 && errno == EINTR) continue;
+    if (rc <= 0) continue;
+    const ssize_t n = ::read(fd, buf, sizeof(buf));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;  // EOF: the child closed its end (done or dead)
+    a.data.append(buf, size_t(n));
+  }
+  ::close(fd);
+  while (::waitpid(pid, &a.status, 0) < 0 && errno == EINTR) {
+  }
+  return a;
+}
+
+// The child's record when it exited cleanly with one; else the parent's account of its end.
+Json record_from_child(const ChildAnswer& a, const SweepRun& run, const SweepVariant& variant,
+                       int memory_limit_mb, double hard_limit_s) {
+  if (a.killed)
+    return failure_record(run, variant, "timeout",
+                          fmt::format("killed: the run did not return within {:.1f} s (its time "
+                                      "limit plus grace)",
+                                      hard_limit_s));
+  const int status = a.status;
+  const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (clean) {
+    Json r = Json::parse(a.data, nullptr, false);
+    if (!r.is_discarded() && r.is_object()) return r;
+  }
+  const std::string mem =
+      memory_limit_mb > 0 ? fmt::format(" (memory limit {} MB)", memory_limit_mb) : "";
+  if (WIFSIGNALED(status))
+    return failure_record(
+        run, variant, "error",
+        fmt::format("run crashed: killed by {}{}", signal_text(WTERMSIG(status)), mem));
+  return failure_record(run, variant, "error",
+                        fmt::format("run process exited with status {} without a result{}",
+                                    WIFEXITED(status) ? WEXITSTATUS(status) : -1, mem));
+}
+
 }  // namespace
 
 Json run_in_child(const SweepRun& run, const SweepVariant& variant, int memory_limit_mb,
@@ -89,70 +170,12 @@ Json run_in_child(const SweepRun& run, const SweepVariant& variant, int memory_l
                           std::string("fork failed: ") + std::strerror(errno));
   }
   if (pid == 0) {
-    // The child: run, send the record, and leave without running the parent's destructors.
     ::close(fds[0]);
-    // If the sweep is killed (kill -9, a preempted Slurm task), its runs die with it instead of
-    // planning on for minutes and stealing cores from the resumed sweep's timings.
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(1);
-    if (memory_limit_mb > 0) {
-      rlimit lim{};
-      lim.rlim_cur = lim.rlim_max = rlim_t(memory_limit_mb) * 1024 * 1024;
-      ::setrlimit(RLIMIT_AS, &lim);
-    }
-    std::shared_ptr<const Instance> cache;
-    Json r = run_in_process(run, variant, cache);
-    write_all(fds[1], r.dump());
-    ::close(fds[1]);
-    ::_exit(0);
+    run_child(fds[1], parent, run, variant, memory_limit_mb);
   }
   ::close(fds[1]);
-  std::string data;
-  bool killed = false;
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(hard_limit_s);
-  char buf[65536];
-  for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-                          deadline - std::chrono::steady_clock::now())
-                          .count();
-    if (left <= 0) {
-      ::kill(pid, SIGKILL);
-      killed = true;
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
-    const int rc = ::poll(&p, 1, int(std::min<long long>(left, 1000)));
-    if (rc < 0 && errno == EINTR) continue;
-    if (rc <= 0) continue;
-    const ssize_t n = ::read(fds[0], buf, sizeof(buf));
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;  // EOF: the child closed its end (done or dead)
-    data.append(buf, size_t(n));
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (killed)
-    return failure_record(run, variant, "timeout",
-                          fmt::format("killed: the run did not return within {:.1f} s (its time "
-                                      "limit plus grace)",
-                                      hard_limit_s));
-  const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (clean) {
-    Json r = Json::parse(data, nullptr, false);
-    if (!r.is_discarded() && r.is_object()) return r;
-  }
-  const std::string mem =
-      memory_limit_mb > 0 ? fmt::format(" (memory limit {} MB)", memory_limit_mb) : "";
-  if (WIFSIGNALED(status))
-    return failure_record(
-        run, variant, "error",
-        fmt::format("run crashed: killed by {}{}", signal_text(WTERMSIG(status)), mem));
-  return failure_record(run, variant, "error",
-                        fmt::format("run process exited with status {} without a result{}",
-                                    WIFEXITED(status) ? WEXITSTATUS(status) : -1, mem));
+  return record_from_child(wait_for_child(pid, fds[0], hard_limit_s), run, variant, memory_limit_mb,
+                           hard_limit_s);
 }
 
 }  // namespace mapfbench
