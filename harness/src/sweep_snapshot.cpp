@@ -123,11 +123,9 @@ Json plan_entry(const SweepPlan& plan, const SweepRun& r) {
   return j;
 }
 
-Json sweep_snapshot(const SweepConfig& cfg, const SweepPlan& plan, const Json& invocation) {
-  Json sweep = Json::object();
-  sweep["source"] = fs::absolute(cfg.source).lexically_normal().string();
-  sweep["includes"] = cfg.includes;
-  sweep["name"] = cfg.name;
+namespace {
+
+Json maps_json(const SweepConfig& cfg) {
   Json maps = Json::array();
   for (const auto& m : cfg.maps) {
     Json j = Json::object();
@@ -146,13 +144,11 @@ Json sweep_snapshot(const SweepConfig& cfg, const SweepPlan& plan, const Json& i
     j["scenarios"] = scens;
     maps.push_back(j);
   }
-  sweep["maps"] = maps;
-  sweep["horizons"] = cfg.horizons;
-  sweep["seeds"] = cfg.seeds;
-  sweep["time_limit_s"] = cfg.time_limit_s;
-  sweep["threads"] = cfg.threads;
-  sweep["isolation"] = cfg.isolation;
-  sweep["memory_limit_mb"] = cfg.memory_limit_mb;
+  return maps;
+}
+
+// Each entry with the limits it runs under and every variant it expands to.
+Json planners_json(const SweepConfig& cfg, const SweepPlan& plan) {
   Json planners = Json::array();
   for (const auto& e : cfg.planners) {
     Json j = Json::object();
@@ -175,12 +171,11 @@ Json sweep_snapshot(const SweepConfig& cfg, const SweepPlan& plan, const Json& i
     j["variants"] = vars;
     planners.push_back(j);
   }
-  sweep["planners"] = planners;
+  return planners;
+}
 
-  Json out = Json::object();
-  out["sweep"] = sweep;
-  out["expansion"] = {
-      {"runs", plan.runs.size()}, {"units", plan.units.size()}, {"digest", plan.digest}};
+// Where and how the sweep ran: build, host, date, benchmark folder, and the invocation's keys.
+Json provenance_json(const Json& invocation) {
   Json prov = Json::object();
   prov["git_rev"] = git_revision();
   prov["host"] = host_name();
@@ -190,7 +185,30 @@ Json sweep_snapshot(const SweepConfig& cfg, const SweepPlan& plan, const Json& i
   const char* env = std::getenv("MAPF_BENCH_DIR");
   prov["mapf_bench_dir"] = env && *env ? std::string(env) : bench_dir();
   for (auto it = invocation.begin(); it != invocation.end(); ++it) prov[it.key()] = it.value();
-  out["provenance"] = prov;
+  return prov;
+}
+
+}  // namespace
+
+Json sweep_snapshot(const SweepConfig& cfg, const SweepPlan& plan, const Json& invocation) {
+  Json sweep = Json::object();
+  sweep["source"] = fs::absolute(cfg.source).lexically_normal().string();
+  sweep["includes"] = cfg.includes;
+  sweep["name"] = cfg.name;
+  sweep["maps"] = maps_json(cfg);
+  sweep["horizons"] = cfg.horizons;
+  sweep["seeds"] = cfg.seeds;
+  sweep["time_limit_s"] = cfg.time_limit_s;
+  sweep["threads"] = cfg.threads;
+  sweep["isolation"] = cfg.isolation;
+  sweep["memory_limit_mb"] = cfg.memory_limit_mb;
+  sweep["planners"] = planners_json(cfg, plan);
+
+  Json out = Json::object();
+  out["sweep"] = sweep;
+  out["expansion"] = {
+      {"runs", plan.runs.size()}, {"units", plan.units.size()}, {"digest", plan.digest}};
+  out["provenance"] = provenance_json(invocation);
   out["config"] = yaml_to_json(cfg.merged);
   return out;
 }
