@@ -1,5 +1,5 @@
 // One PIBT step (PibtKernel::step) for 1000 agents on warehouse-20-40-10-2-2 once the distance
-// tables exist (issue 2's bar: well under 1 ms), without and with the swap operation.
+// tables exist (the target: well under 1 ms), without and with the swap operation.
 #include <numeric>
 
 #include "baselines/pibt/pibt_kernel.hpp"

@@ -13,7 +13,7 @@ run() {  # label, measure.py args...
   echo "## $label"
   python3 baselines/scripts/measure.py "$@" --out "$OUT" 2>/dev/null
 }
-# random-64-64-10 has no N=500 row in the issue; 500 is its densest.
+# N = 500 on both maps: the densest random-64-64-10 row of the comparison table.
 run "lacam (vanilla)" --planner lacam "${M[@]}" --time-limit 30
 run "lacam + swap" --planner lacam --set swap=true "${M[@]}" --time-limit 30
 run "lacam + scatter" --planner lacam --set scatter=true "${M[@]}" --time-limit 30

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reproduces the issue-3 comparison table for `lacam` / `lacam_star` with the mapfbench CLI.
+"""Reproduces docs/baselines.md's comparison table for `lacam` / `lacam_star` with the CLI.
 
 Runs one solve at a time (never two timings at once), appends every JSON record to a JSONL
 file, and prints per (map, N) medians: time to first solution (tnbe_ms), SOC/LB at the first
@@ -44,7 +44,7 @@ def main():
                                                       os.path.join(root, "..", "shared", "mapf-bench")))
     ap.add_argument("--planner", default="lacam")
     ap.add_argument("--maps", default=",".join(DEFAULT_AGENTS))
-    ap.add_argument("--agents", default="", help="comma list; default: the issue's N per map")
+    ap.add_argument("--agents", default="", help="comma list; default: docs/baselines.md's N per map")
     ap.add_argument("--scens", default="1-5", help="scenario numbers, e.g. 1-5 or 1,3,7")
     ap.add_argument("--time-limit", type=float, default=30.0)
     ap.add_argument("--threads", type=int, default=2)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Everything in the issue-3 closing note, one run at a time: the lacam table (first solution,
+# Every measurement of docs/baselines.md, one run at a time: the lacam table (first solution,
 # 30 s limit), the lacam_star table (10 s), and the 30 s success bar over all 25 scenarios at
 # every N up to 1000 (warehouse) / 500 (random). The success runs of lacam_star use
 # anytime=false: the search up to the first solution is the same as with anytime on (the

@@ -1,7 +1,7 @@
 // The exact optimal SOC of a tiny instance by exhaustive joint search, for checking LaCAM*'s
 // eventual optimality: Dijkstra over (configuration, set of agents that have finished), where an
 // agent on its goal may finish at zero cost and must then stay, and every step costs the number
-// of unfinished agents. That is SOC exactly as ARCHITECTURE.md defines it (last arrival).
+// of unfinished agents. That is mapfbench's SOC exactly (cost = last arrival at the goal).
 #pragma once
 
 #include <cstdint>

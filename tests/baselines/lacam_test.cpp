@@ -1,4 +1,4 @@
-// LaCAM and LaCAM* (issue 3): solutions validated, LaCAM* reaching the brute-forced optimal SOC,
+// LaCAM and LaCAM*: solutions validated, LaCAM* reaching the brute-forced optimal SOC,
 // LaCAM solving a PIBT livelock, completeness on an infeasible instance, determinism for a
 // seed at 1 and 2 threads, a short budget honoured, every engineering option on and off.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// PIBT (issue 2): small known instances solved and validated, the kernel's invariants, and the
+// PIBT: small known instances solved and validated, the kernel's invariants, and the
 // swap option letting two agents pass head-on where plain PIBT pushes one back forever.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Grid parsing: the happy path and every error the issue lists for maps.
+// Grid parsing: the happy path and every malformed-map error, each naming the file and line.
 #include "mapfbench/grid.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// Scenario parsing: the happy path, a byte-exact round trip of a MovingAI file, and every error
-// the issue lists for scenario files, each naming the file and line.
+// Scenario parsing: the happy path, a byte-exact round trip of a MovingAI file, and every
+// malformed-scenario error, each naming the file and line.
 #include "mapfbench/scenario.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// Solution quality exactly as ARCHITECTURE.md defines it: cost_i is the last timestep at which
-// agent i arrives at its goal and never leaves again; SOC and makespan, with their lower bounds.
+// Solution quality as every result reports it: cost_i is the last timestep at which agent i
+// arrives at its goal and never leaves again; SOC and makespan, with their lower bounds.
 #pragma once
 
 #include <cstdint>

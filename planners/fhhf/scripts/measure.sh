@@ -11,7 +11,7 @@ set -euo pipefail
 BIN=${1:-build/mapfbench}
 OUT=${2:-fhhf-measure}
 DATA=${MAPF_BENCH_DIR:-$(cd "$(dirname "$0")/../../../.." && pwd)/shared/mapf-bench}
-[ -d "$DATA" ] || DATA=/work/shared/mapf-bench
+[ -d "$DATA" ] || { echo "measure.sh: no benchmark at $DATA; set MAPF_BENCH_DIR" >&2; exit 2; }
 SCENS=${SCENS:-"1 2 3"}
 THREADS=${THREADS:-2}
 HORIZONS=${HORIZONS:-"5 10 15 20"}
@@ -51,7 +51,7 @@ for map in warehouse-20-40-10-2-2 random-64-64-10; do
   done
 done
 
-/usr/bin/python3 - "$RES" <<'PY'
+python3 - "$RES" <<'PY'  # the standard library is enough here
 import json, statistics as st, sys, collections
 rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
 groups = collections.defaultdict(list)

@@ -1,7 +1,7 @@
 // One run, end to end, exactly as the CLI's `solve` and every sweep run perform it: build the
 // planner from its parameters, start the observer's clock with the instance in memory, solve
-// under the budget, validate independently, and assemble the result record (ARCHITECTURE.md,
-// "Results").
+// under the budget, validate independently, and assemble the result record
+// (docs/result-schema.md).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
