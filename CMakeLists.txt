@@ -87,6 +87,8 @@ add_executable(mapfbench apps/mapfbench.cpp)
 target_link_libraries(mapfbench PRIVATE mapfbench_all_components mapfbench_harness CLI11::CLI11
                                         mapfbench_options)
 set_target_properties(mapfbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# `mapfbench --version` prints the project() version above with the git revision and build type.
+target_compile_definitions(mapfbench PRIVATE MAPFBENCH_VERSION="${PROJECT_VERSION}")
 
 if(MAPFBENCH_BUILD_TESTS)
   enable_testing()

@@ -135,4 +135,20 @@ for sub in "${subs[@]}" "generate map" "generate map warehouse" "generate map ra
   run 0 "$bin" $sub --help
   grep -q "^Usage: " "$tmp/out" || fail "no usage for '$sub --help'"
 done
+
+# --- --version: project()'s version, and the revision and build type every record carries -------
+version="$(sed -n 's/^project(mapfbench VERSION \([0-9.]*\) .*/\1/p' CMakeLists.txt)"
+[[ "$version" =~ ^[0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "no project(mapfbench VERSION x.y.z) in CMakeLists.txt"
+grep -qx "version: $version" CITATION.cff || fail "CITATION.cff does not carry version $version"
+run 0 "$bin" solve "${corridor[@]}" --agents 1 --planner pibt
+rev="$(json_field git_rev)"
+type="$(json_field build_type)"
+run 0 "$bin" --version
+[[ "$(cat "$tmp/out")" == "mapfbench $version (revision $rev, $type build)" ]] ||
+  fail "unexpected --version output: $(cat "$tmp/out")"
+[[ ! -s "$tmp/err" ]] || fail "--version wrote to stderr: $(cat "$tmp/err")"
+# A real revision of this repository (a rebuilt binary may be older than HEAD, never foreign).
+if git rev-parse --git-dir >/dev/null 2>&1; then
+  git cat-file -e "${rev%-dirty}^{commit}" 2>/dev/null || fail "--version revision '$rev' is not a commit here"
+fi
 echo "cli: ok"
