@@ -26,6 +26,7 @@ find_package(Threads REQUIRED)
 
 include(cmake/MapfbenchComponents.cmake)
 include(cmake/GitRevision.cmake)
+include(cmake/MapfbenchPython.cmake)
 
 # Warnings and sanitizers live on an interface target that every mapfbench target links
 # privately, so nothing leaks to consumers as a PUBLIC flag.

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Nightly reproducibility check: compare two mapfbench result sets run by run. Changes in
 success, validity, SOC or makespan are errors (the planners are deterministic); timing drift
 beyond a tolerance is a warning.

@@ -1,8 +1,8 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Draw the FHHF paper's figures from mapfbench sweep results, one set per map: TNBE ratio online /
 baseline vs N (Fig. 2), SOC/SOC_LB vs N (Fig. 3), TNBE in ms, per-step planning time, success rate.
 
-Usage: /usr/bin/python3 analysis/figures.py DIR [DIR...] [--out FIGDIR] [--baseline lacam_star]
+Usage: analysis/figures.py DIR [DIR...] [--out FIGDIR] [--baseline lacam_star]
 """
 
 import argparse
@@ -16,10 +16,15 @@ import mapfbench_results as mr  # noqa: E402
 
 try:
     import matplotlib
-except ImportError:  # the usual cause: a python3 on PATH that is not Debian's
-    print("error: matplotlib is not importable by %s; run with /usr/bin/python3 "
-          "(Debian's python3-matplotlib and python3-numpy)" % sys.executable, file=sys.stderr)
-    sys.exit(2)
+except ImportError as e:  # the usual cause: a python3 on PATH that is not the one with matplotlib
+    _MISSING = ("matplotlib is not importable by %s (%s); install python3-matplotlib and "
+                "python3-numpy, or run this with an interpreter that has them, e.g. the build's "
+                "mapfbench-python" % (sys.executable, e))
+    if __name__ == "__main__":  # as a command: one line and exit 2, like any other bad setup
+        print("error: " + _MISSING, file=sys.stderr)
+        sys.exit(2)
+    # As a module: an ImportError the importer can handle (the tests skip on it), never an exit.
+    raise ImportError(_MISSING, name="matplotlib") from e
 
 matplotlib.use("Agg")  # headless: CI and batch nodes have no display
 import matplotlib.pyplot as plt  # noqa: E402

@@ -1,8 +1,8 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Print the numbers behind the FHHF paper's figures as Markdown and/or LaTeX (booktabs) tables:
 per map, N x H against the baseline, plus a generic table of every planner present.
 
-Usage: /usr/bin/python3 analysis/tables.py DIR [DIR...] [--format markdown|latex|both] [--out FILE]
+Usage: analysis/tables.py DIR [DIR...] [--format markdown|latex|both] [--out FILE]
 """
 
 import argparse

@@ -28,8 +28,12 @@ step "sweep configs/demo.yaml -> $out (resumes if interrupted)"
 
 step "figures and tables"
 export MPLBACKEND=Agg
-/usr/bin/python3 analysis/figures.py "$out" --out "$out/figures"
-/usr/bin/python3 analysis/tables.py "$out" --format both --out "$out/tables.md"
+# The interpreter the configure step chose (one with matplotlib and numpy when there is one;
+# -DPython3_EXECUTABLE=... on a configure of $build changes it).
+py="$build/mapfbench-python"
+[[ -x "$py" ]] || { echo "demo.sh: $py missing: CMake found no Python 3 (README, Python)" >&2; exit 1; }
+"$py" analysis/figures.py "$out" --out "$out/figures"
+"$py" analysis/tables.py "$out" --format both --out "$out/tables.md"
 
 step "done"
 echo "results:  $out/results.jsonl  (one JSON record per run, docs/result-schema.md)"

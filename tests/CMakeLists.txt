@@ -15,17 +15,20 @@ add_dependencies(mapfbench_tests mapfbench)
 gtest_discover_tests(mapfbench_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "MAPFBENCH_BINARY=$<TARGET_FILE:mapfbench>")
 
-# Python tests of analysis/ (stdlib unittest, Debian's matplotlib/numpy): part of the suite.
+# Python tests of analysis/ (stdlib unittest; the figure tests need matplotlib and numpy and
+# skip without them), run by the interpreter cmake/MapfbenchPython.cmake chose.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/analysis)
   add_test(NAME analysis_python
-           COMMAND /usr/bin/python3 -m unittest discover -s tests/analysis -t .
+           COMMAND ${Python3_EXECUTABLE} -m unittest discover -s tests/analysis -t .
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(analysis_python PROPERTIES ENVIRONMENT "MPLBACKEND=Agg")
 endif()
-# Shell-level tests (scripts in tests/scripts/*.sh), each one ctest entry.
+# Shell-level tests (scripts in tests/scripts/*.sh), each one ctest entry; their Python helpers
+# use the same interpreter ($MAPFBENCH_PYTHON).
 file(GLOB MAPFBENCH_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.sh)
 foreach(script ${MAPFBENCH_SCRIPT_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME script_${name} COMMAND bash ${script} $<TARGET_FILE:mapfbench>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(script_${name} PROPERTIES ENVIRONMENT "MAPFBENCH_PYTHON=${Python3_EXECUTABLE}")
 endforeach()

@@ -1,5 +1,6 @@
 """Tests of the Python analysis (analysis/): run from the repo root with
-/usr/bin/python3 -m unittest discover -s tests/analysis -t .
+build/mapfbench-python -m unittest discover -s tests/analysis -t .
+(ctest runs them so; the figure tests skip where matplotlib is missing).
 """
 
 import os

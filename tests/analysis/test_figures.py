@@ -1,4 +1,6 @@
-"""analysis/figures.py: every expected figure is written as a real PNG and PDF."""
+"""analysis/figures.py: every expected figure is written as a real PNG and PDF. Skipped where
+matplotlib is missing (figures.py then raises ImportError; test_figures_without_matplotlib.py
+checks that path)."""
 
 import contextlib
 import io
@@ -9,8 +11,18 @@ import unittest
 
 from tests.analysis import SAMPLE, SAMPLE_TORN, sample_lines
 
-import figures
 import mapfbench_results as mr
+
+try:
+    import figures
+except ImportError as e:
+    if e.name != "matplotlib":  # any other import problem is a real error
+        raise
+    figures = None
+    MISSING = str(e)
+
+needs_matplotlib = unittest.skipIf(figures is None, "figures.py cannot run here: %s"
+                                   % (MISSING if figures is None else ""))
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 MAPS = ("random-32-32-10", "warehouse-10-20-10-2-1")
@@ -24,6 +36,7 @@ def run_main(argv):
     return code, out.getvalue(), err.getvalue()
 
 
+@needs_matplotlib
 class SampleFigures(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -70,6 +83,7 @@ class SampleFigures(unittest.TestCase):
         self.assertIn("torn", self.stderr)
 
 
+@needs_matplotlib
 class BadInput(unittest.TestCase):
     def setUp(self):
         self.dir = tempfile.mkdtemp(prefix="mapfbench-figs-")

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Triage of a ThreadSanitizer log for the CI job: fail on every report that involves only
 mapfbench code, ignore the ones that Debian's uninstrumented libtbb causes.
 

@@ -5,7 +5,7 @@ set -euo pipefail
 bin="$1"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-py=/usr/bin/python3
+py="${MAPFBENCH_PYTHON:-python3}"  # ctest passes the interpreter CMake found (stdlib is enough)
 corridor=(--map tests/data/corridor.map --scen tests/data/corridor.scen)
 
 fail() { echo "cli.sh: $*" >&2; exit 1; }

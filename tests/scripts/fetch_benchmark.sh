@@ -5,7 +5,7 @@
 # also checked against the real files.  $1 = mapfbench binary.
 set -euo pipefail
 bin="$1"
-py=/usr/bin/python3
+py="${MAPFBENCH_PYTHON:-python3}"  # ctest passes the interpreter CMake found (stdlib is enough)
 fetch=data/fetch-benchmark.sh
 tmp="$(mktemp -d)"
 server_pid=""

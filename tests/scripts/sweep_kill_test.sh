@@ -36,7 +36,7 @@ for delay in 0.3 0.7 0.5; do
 done
 "$bin" sweep "$tmp/kill.yaml" --out "$tmp/out" --resume --quiet
 
-/usr/bin/python3 - "$tmp/out" "$planned" "$kills" <<'PY'
+"${MAPFBENCH_PYTHON:-python3}" - "$tmp/out" "$planned" "$kills" <<'PY'
 import json, sys
 out, planned, kills = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 with open(out + "/results.jsonl", "rb") as f:

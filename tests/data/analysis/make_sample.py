@@ -1,7 +1,7 @@
 """Regenerate the synthetic sample results used by the analysis tests (fixed seed, so the output
 is byte-identical on every run). Run it only on purpose: tests assert numbers derived from it.
 
-    /usr/bin/python3 tests/data/analysis/make_sample.py
+    python3 tests/data/analysis/make_sample.py
 
 Writes sample_results.jsonl and sample_results_torn.jsonl (the same plus a torn last line, as a
 sweep killed mid-write leaves it) next to this script.
