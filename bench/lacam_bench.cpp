@@ -14,7 +14,7 @@ void BM_LacamExpansion(benchmark::State& state) {
   if (!inst) return state.SkipWithError("no benchmark data (set MAPF_BENCH_DIR)");
   auto dist = std::make_shared<DistanceTable>(*inst->grid, inst->goals);
   dist->complete_all();
-  baselines::LacamOptions opt = baselines::LacamOptions::vanilla();
+  baselines::LacamOptions opt;  // the `lacam` defaults
   opt.swap = state.range(0) != 0;
   opt.pibt_runs = int(state.range(1));
   constexpr int kExpansions = 50;
@@ -54,7 +54,7 @@ void BM_LacamFirstSolution(benchmark::State& state) {
   tbb::task_arena arena(1);
   for (auto _ : state) {
     arena.execute([&] {
-      baselines::LacamSearch search(*inst, baselines::LacamOptions::vanilla(), 0);
+      baselines::LacamSearch search(*inst, baselines::LacamOptions{}, 0);
       Observer obs;
       benchmark::DoNotOptimize(search.run(Budget::seconds(60), obs));
     });

@@ -1,5 +1,6 @@
-// `mapfbench list`: every registered planner and component with its parameters, read from the
-// components themselves (built once with defaults), so the listing can never drift from the code.
+// `mapfbench list`: every registered planner and component with its parameters (type, range,
+// default, doc), read from the components themselves (built once with their registered
+// defaults), so the listing can never drift from the code.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -25,11 +26,14 @@ const bool kRegistered = register_command(
           for (const auto& c : role["components"]) {
             std::cout << fmt::format("  {:<20} {}\n", c["name"].get<std::string>(),
                                      c["doc"].get<std::string>());
-            for (const auto& p : c["params"])
-              std::cout << fmt::format("      {:<30} {:<10} {:<12} {}\n",
-                                       p["key"].get<std::string>(), p["type"].get<std::string>(),
-                                       "= " + p["default"].get<std::string>(),
-                                       p["doc"].get<std::string>());
+            for (const auto& p : c["params"]) {
+              // The type with its declared range, e.g. "int >= 1", "float in [0, 1]".
+              const std::string range = p["range"].get<std::string>();
+              std::cout << fmt::format(
+                  "      {:<30} {:<16} {:<12} {}\n", p["key"].get<std::string>(),
+                  p["type"].get<std::string>() + (range.empty() ? "" : " ") + range,
+                  "= " + p["default"].get<std::string>(), p["doc"].get<std::string>());
+            }
           }
         }
         return 0;

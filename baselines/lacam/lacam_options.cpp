@@ -1,27 +1,10 @@
 // Parameter reading for LaCAM / LaCAM*; the doc strings are what `mapfbench list` prints.
 #include "baselines/lacam/lacam_options.hpp"
 
-#include "mapfbench/error.hpp"
-
 namespace mapfbench::baselines {
 
-LacamOptions LacamOptions::vanilla() { return LacamOptions{}; }
-
-LacamOptions LacamOptions::engineered() {
-  // The published LaCAM3 defaults: swap and scatter on, 10 PIBT runs, restart 0.1, random
-  // insertion 0.01, refiners on.
-  LacamOptions o;
-  o.anytime = true;
-  o.swap = true;
-  o.scatter = true;
-  o.pibt_runs = 10;
-  o.restart_prob = 0.1;
-  o.random_insert_prob = 0.01;
-  o.refine = true;
-  return o;
-}
-
-LacamOptions LacamOptions::read(Params& p, const LacamOptions& d) {
+LacamOptions LacamOptions::read(Params& p) {
+  const LacamOptions d;  // the `lacam` defaults; other names register their own
   LacamOptions o;
   o.anytime = p.get<bool>("anytime", d.anytime,
                           "LaCAM* (IJCAI-23): after the first solution keep searching with "
@@ -37,45 +20,40 @@ LacamOptions LacamOptions::read(Params& p, const LacamOptions& d) {
                   "collisions drop) whose next cell PIBT tries first (space utilisation)");
   o.scatter_margin =
       p.get<int>("scatter_margin", d.scatter_margin,
-                 "how many steps longer than its shortest path a scatter path may be");
+                 "how many steps longer than its shortest path a scatter path may be", at_least(0));
   o.pibt_runs = p.get<int>("pibt_runs", d.pibt_runs,
                            "Engineering LaCAM*: PIBT runs per expansion with different tie-breaks "
                            "(Monte-Carlo generation); the successor with the least edge cost + "
-                           "heuristic is kept; runs in parallel");
+                           "heuristic is kept; runs in parallel",
+                           at_least(1));
   o.restart_prob = p.get<double>("restart_prob", d.restart_prob,
                                  "probability that reaching an already known configuration pushes "
                                  "the initial configuration instead (random restart; LaCAM2 uses "
-                                 "0.001, Engineering LaCAM* 0.1)");
+                                 "0.001, Engineering LaCAM* 0.1)",
+                                 in_range(0.0, 1.0));
   o.random_insert_prob =
       p.get<double>("random_insert_prob", d.random_insert_prob,
                     "Engineering LaCAM*: after the first solution, probability of expanding a "
                     "random open node instead of the newest (random node insertion: diversifies "
-                    "the anytime search)");
+                    "the anytime search)",
+                    in_range(0.0, 1.0));
   o.refine = p.get<bool>("refine", d.refine,
                          "Engineering LaCAM*: LNS refinement of the incumbent (re-plan random "
                          "subsets of agents with space-time A*, keep them when SOC does not "
                          "grow); anytime only");
   o.refiners = p.get<int>("refiners", d.refiners,
                           "independent refiners per refinement round, run in parallel (TBB); the "
-                          "best result is kept (fixed, so results do not depend on threads)");
+                          "best result is kept (fixed, so results do not depend on threads)",
+                          at_least(1));
   o.refine_max_subset = p.get<int>("refine_max_subset", d.refine_max_subset,
                                    "largest agent subset one LNS step re-plans (the size is drawn "
-                                   "in [1, this] per pass)");
+                                   "in [1, this] per pass)",
+                                   at_least(1));
   o.search_iters_per_refine =
       p.get<int>("search_iters_per_refine", d.search_iters_per_refine,
                  "LaCAM* search iterations between two refinement rounds (the search and the "
-                 "refiners alternate deterministically)");
-  auto check = [&](bool ok, const char* what) {
-    if (!ok) throw Error(p.owner() + ": " + what);
-  };
-  check(o.pibt_runs >= 1, "pibt_runs must be >= 1");
-  check(o.restart_prob >= 0 && o.restart_prob <= 1, "restart_prob must be in [0, 1]");
-  check(o.random_insert_prob >= 0 && o.random_insert_prob <= 1,
-        "random_insert_prob must be in [0, 1]");
-  check(o.scatter_margin >= 0, "scatter_margin must be >= 0");
-  check(o.refiners >= 1, "refiners must be >= 1");
-  check(o.refine_max_subset >= 1, "refine_max_subset must be >= 1");
-  check(o.search_iters_per_refine >= 1, "search_iters_per_refine must be >= 1");
+                 "refiners alternate deterministically)",
+                 at_least(1));
   return o;
 }
 

@@ -1,5 +1,6 @@
 // The parameters shared by `lacam` and `lacam_star`: one search, every engineering option of
-// Okumura's "Engineering LaCAM*" (AAMAS-24) a switch, with each planner's defaults.
+// Okumura's "Engineering LaCAM*" (AAMAS-24) a switch. The field initialisers are `lacam`'s
+// defaults; `lacam_star` registers its own over them (lacam_planner.cpp).
 #pragma once
 
 #include <cstdint>
@@ -21,11 +22,9 @@ struct LacamOptions {
   int refine_max_subset = 30;         // the largest subset a refiner re-plans at once
   int search_iters_per_refine = 100;  // search iterations between refinement rounds
 
-  // Reads every option from `p`, with `defaults` as the defaults (validated).
-  static LacamOptions read(Params& p, const LacamOptions& defaults);
-  // The defaults of the two registered planners.
-  static LacamOptions vanilla();
-  static LacamOptions engineered();
+  // Reads every option from `p` (ranges checked), with the initialisers above as the defaults
+  // unless the registered name gives its own.
+  static LacamOptions read(Params& p);
 };
 
 }  // namespace mapfbench::baselines

@@ -1,14 +1,15 @@
-// The `lacam` and `lacam_star` planners: one LacamSearch with two sets of defaults (vanilla
-// LaCAM, AAAI-23, stopping at the first solution; engineered anytime LaCAM*, IJCAI-23/AAMAS-24).
+// The `lacam` and `lacam_star` planners: one LacamSearch under two names (vanilla LaCAM, AAAI-23,
+// stopping at the first solution; engineered anytime LaCAM*, IJCAI-23/AAMAS-24).
 #include "baselines/lacam/lacam_search.hpp"
+#include "mapfbench/registry.hpp"
 
 namespace mapfbench::baselines {
 namespace {
 
 class LacamPlanner final : public Planner {
  public:
-  LacamPlanner(Params& params, const Context& ctx, const LacamOptions& defaults)
-      : options_(LacamOptions::read(params, defaults)), seed_(ctx.seed) {}
+  LacamPlanner(Params& params, const Context& ctx)
+      : options_(LacamOptions::read(params)), seed_(ctx.seed) {}
 
   Capabilities capabilities() const override {
     return {options_.anytime, false,
@@ -25,19 +26,14 @@ class LacamPlanner final : public Planner {
   uint64_t seed_;
 };
 
-// Two names, one class: registered directly rather than through MAPFBENCH_REGISTER, whose
-// factory cannot pass the per-name defaults.
-[[maybe_unused]] const bool kRegisteredLacam = Registry<Planner>::instance().add(
-    "lacam", "LaCAM (Okumura, AAAI-23): first solution, engineering options off",
-    [](Params& p, const Context& c) -> std::unique_ptr<Planner> {
-      return std::make_unique<LacamPlanner>(p, c, LacamOptions::vanilla());
-    });
-[[maybe_unused]] const bool kRegisteredLacamStar = Registry<Planner>::instance().add(
-    "lacam_star",
-    "LaCAM* (Okumura, IJCAI-23) anytime, with the Engineering LaCAM* options (AAMAS-24) on",
-    [](Params& p, const Context& c) -> std::unique_ptr<Planner> {
-      return std::make_unique<LacamPlanner>(p, c, LacamOptions::engineered());
-    });
-
 }  // namespace
+
+MAPFBENCH_REGISTER(Planner, LacamPlanner, "lacam",
+                   "LaCAM (Okumura, AAAI-23): first solution, engineering options off")
+MAPFBENCH_REGISTER(Planner, LacamPlanner, "lacam_star",
+                   "LaCAM* (Okumura, IJCAI-23) anytime, with the Engineering LaCAM* options "
+                   "(AAMAS-24) on",
+                   {"anytime", "true"}, {"swap", "true"}, {"scatter", "true"}, {"pibt_runs", "10"},
+                   {"restart_prob", "0.1"}, {"random_insert_prob", "0.01"}, {"refine", "true"})
+
 }  // namespace mapfbench::baselines

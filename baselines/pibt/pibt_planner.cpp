@@ -15,13 +15,12 @@ class PibtPlanner final : public Planner {
  public:
   PibtPlanner(Params& params, const Context& ctx)
       : seed_(ctx.seed),
-        max_steps_(params.get<int>("max_steps", 100000, "step limit before giving up")),
+        max_steps_(
+            params.get<int>("max_steps", 100000, "step limit before giving up", at_least(1))),
         swap_(params.get<bool>("swap", false,
                                "the swap operation of Engineering LaCAM* (AAMAS-24): agents "
                                "meeting head-on in a corridor pass at the next branching cell "
-                               "(classic PIBT, off, can livelock there)")) {
-    if (max_steps_ <= 0) throw Error(params.owner() + ": max_steps must be positive");
-  }
+                               "(classic PIBT, off, can livelock there)")) {}
 
   Capabilities capabilities() const override { return {}; }
 

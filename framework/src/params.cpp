@@ -1,4 +1,5 @@
-// Typed parameter access over flat dotted keys, with unknown-key and wrong-type errors.
+// Typed parameter access over flat dotted keys, with unknown-key, wrong-type and out-of-range
+// errors, and the per-name defaults of registrations.
 #include "mapfbench/params.hpp"
 
 #include <cstdint>
@@ -20,6 +21,13 @@ const char* type_name() {
     return "string";
 }
 
+// The type as an error message says it is expected: "an int", "a bool".
+template <class T>
+std::string expected_type() {
+  const std::string t = type_name<T>();
+  return (t == "int" ? "an " : "a ") + t;
+}
+
 std::string mark_of(const YAML::Node& node, const std::string& source) {
   if (source.empty()) return "";
   const auto m = node.Mark();
@@ -34,6 +42,18 @@ std::string repr(const T& v) {
     return Json(v).dump();
   else
     return v;
+}
+
+// A value from --set or a registration is a YAML scalar written as text.
+YAML::Node scalar_node(const std::string& value) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(value);
+  } catch (const YAML::Exception&) {
+    node = YAML::Node(value);  // not YAML: keep it as a plain string
+  }
+  if (!node.IsDefined() || node.IsNull()) node = YAML::Node(value);
+  return node;
 }
 
 }  // namespace
@@ -65,14 +85,7 @@ Params Params::from_yaml(const YAML::Node& map, const std::string& owner,
 }
 
 void Params::set(const std::string& key, const std::string& value, const std::string& source) {
-  YAML::Node node;
-  try {
-    node = YAML::Load(value);
-  } catch (const YAML::Exception&) {
-    node = YAML::Node(value);  // not YAML: keep it as a plain string
-  }
-  if (!node.IsDefined() || node.IsNull()) node = YAML::Node(value);
-  set_node(key, node, source);
+  set_node(key, scalar_node(value), source);
 }
 
 void Params::set_node(const std::string& key, const YAML::Node& value, const std::string& source) {
@@ -94,14 +107,31 @@ Params::Entry* Params::find(const std::string& full_key) const {
   return it == state_->values.end() ? nullptr : &it->second;
 }
 
+Params::Entry* Params::find_default(const std::string& full_key) const {
+  auto it = state_->defaults.find(full_key);
+  return it == state_->defaults.end() ? nullptr : &it->second;
+}
+
+void Params::set_defaults(const ParamDefaults& defaults, const std::string& source) {
+  for (const auto& [key, value] : defaults)
+    state_->defaults.emplace(full(key), Entry{scalar_node(value), source, false});
+}
+
+std::vector<std::string> Params::unused_defaults() const {
+  std::vector<std::string> out;
+  for (const auto& [k, e] : state_->defaults)
+    if (!e.used) out.push_back(k);
+  return out;
+}
+
 bool Params::has(const std::string& key) const { return find(full(key)) != nullptr; }
 
 void Params::record(const std::string& full_key, const std::string& type, const std::string& def,
-                    const std::string& doc, const Json& value) {
+                    const std::string& doc, const std::string& range, const Json& value) {
   bool seen = false;
   for (auto& s : state_->specs)
     if (s.key == full_key) seen = true;
-  if (!seen) state_->specs.push_back(ParamSpec{full_key, type, def, doc});
+  if (!seen) state_->specs.push_back(ParamSpec{full_key, type, def, doc, range});
   state_->resolved[full_key] = value;
 }
 
@@ -121,32 +151,60 @@ void Params::type_error(const std::string& full_key, const Entry& e,
 }
 
 template <class T>
-T Params::get(const std::string& key, const T& default_value, const std::string& doc) {
+T Params::convert(const std::string& full_key, const Entry& e, const ParamRange<T>* range) const {
+  if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+    const ParamRange<T> r = range ? *range : ParamRange<T>{};
+    if (!e.value.IsScalar()) type_error(full_key, e, r.expects());
+    const ParsedNumber<T> n = parse_number<T>(e.value.Scalar(), r);
+    if (!n.error.empty())
+      throw Error((e.source.empty() ? "" : e.source + ": ") + state_->owner + ": parameter '" +
+                  full_key + "' " + n.error);
+    return n.value;
+  } else {
+    if (!e.value.IsScalar()) type_error(full_key, e, expected_type<T>());
+    try {
+      return e.value.as<T>();
+    } catch (const YAML::Exception&) {
+      type_error(full_key, e, expected_type<T>());
+    }
+  }
+}
+
+template <class T>
+T Params::read(const std::string& key, const T& code_default, const std::string& doc,
+               const ParamRange<T>* range) {
   const std::string k = full(key);
+  T default_value = code_default;
+  if (Entry* d = find_default(k)) {
+    d->used = true;
+    default_value = convert<T>(k, *d, range);
+  } else if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+    // A default outside its own range is a bug in the component, reported like bad input.
+    if (range && !range->contains(default_value))
+      throw Error(state_->owner + ": the default of parameter '" + k + "' (" + repr(default_value) +
+                  ") is outside its declared range (" + range->bounds() + ")");
+  }
   T value = default_value;
   if (Entry* e = find(k)) {
     e->used = true;
-    if (!e->value.IsScalar()) type_error(k, *e, type_name<T>());
-    try {
-      if constexpr (std::is_same_v<T, bool>) {
-        value = e->value.as<bool>();
-      } else if constexpr (std::is_integral_v<T>) {
-        // Read as 64-bit and range-check, so "3.5" and "1e99" are errors rather than truncated.
-        const auto wide = e->value.as<long long>();
-        if (wide < static_cast<long long>(std::numeric_limits<T>::min()) ||
-            static_cast<unsigned long long>(wide) >
-                static_cast<unsigned long long>(std::numeric_limits<T>::max()))
-          type_error(k, *e, "an int in range");
-        value = static_cast<T>(wide);
-      } else {
-        value = e->value.as<T>();
-      }
-    } catch (const YAML::Exception&) {
-      type_error(k, *e, type_name<T>());
-    }
+    value = convert<T>(k, *e, range);
   }
-  record(k, type_name<T>(), repr(default_value), doc, Json(value));
+  std::string bounds;
+  if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>)
+    if (range) bounds = range->bounds();
+  record(k, type_name<T>(), repr(default_value), doc, bounds, Json(value));
   return value;
+}
+
+template <class T>
+T Params::get(const std::string& key, const T& default_value, const std::string& doc) {
+  return read<T>(key, default_value, doc, nullptr);
+}
+
+template <class T>
+T Params::get(const std::string& key, const T& default_value, const std::string& doc,
+              const std::type_identity_t<ParamRange<T>>& range) {
+  return read<T>(key, default_value, doc, &range);
 }
 
 template bool Params::get<bool>(const std::string&, const bool&, const std::string&);
@@ -156,17 +214,31 @@ template uint64_t Params::get<uint64_t>(const std::string&, const uint64_t&, con
 template double Params::get<double>(const std::string&, const double&, const std::string&);
 template std::string Params::get<std::string>(const std::string&, const std::string&,
                                               const std::string&);
+template int Params::get<int>(const std::string&, const int&, const std::string&,
+                              const ParamRange<int>&);
+template int64_t Params::get<int64_t>(const std::string&, const int64_t&, const std::string&,
+                                      const ParamRange<int64_t>&);
+template uint64_t Params::get<uint64_t>(const std::string&, const uint64_t&, const std::string&,
+                                        const ParamRange<uint64_t>&);
+template double Params::get<double>(const std::string&, const double&, const std::string&,
+                                    const ParamRange<double>&);
 
 std::string Params::component(const std::string& role, const std::string& default_name,
                               const std::string& doc) {
   const std::string k = full(role);
-  std::string name = default_name;
+  std::string def = default_name;
+  if (Entry* d = find_default(k)) {
+    d->used = true;
+    if (!d->value.IsScalar()) type_error(k, *d, "a component name");
+    def = d->value.Scalar();
+  }
+  std::string name = def;
   if (Entry* e = find(k)) {
     e->used = true;
     if (!e->value.IsScalar()) type_error(k, *e, "a component name");
     name = e->value.Scalar();
   }
-  record(k, "component:" + role, default_name, doc, Json(name));
+  record(k, "component:" + role, def, doc, "", Json(name));
   state_->components[k] = name;
   return name;
 }

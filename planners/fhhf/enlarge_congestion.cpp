@@ -14,14 +14,12 @@ namespace {
 class EnlargeCongestion final : public CongestionModule {
  public:
   EnlargeCongestion(Params& params, const Context& /*ctx*/)
-      : max_rounds_(
-            params.get<int>("max_rounds", 3, "enlarge-and-retry rounds before the fallback")),
-        radius_(params.get<int>("radius", 2, "release radius (grid steps) of the first round")),
-        growth_(params.get<double>("growth", 2.0, "radius factor per further round")) {
-    if (max_rounds_ < 0) throw Error(params.owner() + ": congestion.max_rounds must be >= 0");
-    if (radius_ < 1) throw Error(params.owner() + ": congestion.radius must be >= 1");
-    if (growth_ < 1.0) throw Error(params.owner() + ": congestion.growth must be >= 1");
-  }
+      : max_rounds_(params.get<int>("max_rounds", 3, "enlarge-and-retry rounds before the fallback",
+                                    at_least(0))),
+        radius_(params.get<int>("radius", 2, "release radius (grid steps) of the first round",
+                                at_least(1))),
+        growth_(
+            params.get<double>("growth", 2.0, "radius factor per further round", at_least(1.0))) {}
 
   bool enlarge(const StageContext& ctx, int round, std::vector<int>& group,
                std::span<const uint8_t> committed, const PathTable& paths) override {

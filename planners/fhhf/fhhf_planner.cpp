@@ -40,20 +40,17 @@ double ms_since(Clock::time_point& t0) {
 
 FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
     : seed_(ctx.seed),
-      horizon_(params.get<int>("horizon", 10, "planning horizon H (timesteps)")),
-      max_steps_(params.get<int>("max_steps", 20000, "step limit before giving up")),
-      replan_rounds_(
-          params.get<int>("replan_rounds", 1,
-                          "stage-2 rounds of replanning conflicting agents around committed ones")),
+      horizon_(params.get<int>("horizon", 10, "planning horizon H (timesteps)", at_least(1))),
+      max_steps_(params.get<int>("max_steps", 20000, "step limit before giving up", at_least(1))),
+      replan_rounds_(params.get<int>(
+          "replan_rounds", 1,
+          "stage-2 rounds of replanning conflicting agents around committed ones", at_least(0))),
       stall_is_failure_(params.get<bool>(
           "stall_is_failure", true,
           "treat a group plan with no progress over the horizon as failed (congestion)")),
       protect_goals_(params.get<bool>(
           "protect_goals", true,
           "commit agents resting on their goals in stage 2 (released only by congestion)")) {
-  if (horizon_ < 1) throw Error(params.owner() + ": horizon must be >= 1");
-  if (max_steps_ <= 0) throw Error(params.owner() + ": max_steps must be positive");
-  if (replan_rounds_ < 0) throw Error(params.owner() + ": replan_rounds must be >= 0");
   individual_ = make_component<IndividualPlanner>(params, ctx, "balanced_greedy",
                                                   "stage 1: individual H-step planner");
   replanner_ = make_component<IndividualPlanner>(

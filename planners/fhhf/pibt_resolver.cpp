@@ -23,13 +23,12 @@ class PibtResolver final : public ConflictResolver {
       : attempts_(params.get<int>(
             "attempts", 3,
             "priority orders tried when the first plan is not perfect; the plan that leaves the "
-            "group closest to its goals wins")),
+            "group closest to its goals wins",
+            at_least(1))),
         lookahead_(params.get<int>(
             "lookahead", 8,
-            "extra rollout steps beyond H used only to score the attempts (sees past dead ends)")) {
-    if (attempts_ < 1) throw Error(params.owner() + ": resolver.attempts must be >= 1");
-    if (lookahead_ < 0) throw Error(params.owner() + ": resolver.lookahead must be >= 0");
-  }
+            "extra rollout steps beyond H used only to score the attempts (sees past dead ends)",
+            at_least(0))) {}
 
   bool resolve(const StageContext& ctx, std::span<const int> group,
                const ReservationTable& committed, PathTable& paths) override {

@@ -17,7 +17,8 @@ class ReachabilityGrouper final : public Grouper {
  public:
   ReachabilityGrouper(Params& params, const Context& /*ctx*/)
       : radius_(params.get<int>("radius", -1,
-                                "reachability radius in steps; -1 = the planner's horizon")) {}
+                                "reachability radius in steps; -1 = the planner's horizon",
+                                at_least(-1))) {}
 
   void group(const StageContext& ctx, std::span<const int> agents,
              std::span<const std::pair<int, int>> conflicts, GroupList& out) override {

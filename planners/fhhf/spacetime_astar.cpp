@@ -19,9 +19,8 @@ class SpacetimeAstar final : public IndividualPlanner {
  public:
   SpacetimeAstar(Params& params, const Context& /*ctx*/)
       : max_expansions_(params.get<int>("max_expansions", 4000,
-                                        "node cap per search; beyond it the search fails")) {
-    if (max_expansions_ <= 0) throw Error(params.owner() + ": max_expansions must be positive");
-  }
+                                        "node cap per search; beyond it the search fails",
+                                        at_least(1))) {}
 
   bool plan(const StageContext& ctx, int agent, const SpaceTimeObstacles& obstacles,
             std::span<int32_t> path) override {

@@ -1,5 +1,5 @@
-// Registries: name lookup with "unknown ...; available: ..." errors, duplicate names, and the
-// self-description `mapfbench list` prints.
+// Registries: name lookup with "unknown ...; available: ..." errors, duplicate names, one class
+// under several names with per-name defaults, and the self-description `mapfbench list` prints.
 #include "mapfbench/registry.hpp"
 
 #include <gtest/gtest.h>
@@ -20,7 +20,7 @@ struct TestWidget {
 class ConstWidget final : public TestWidget {
  public:
   ConstWidget(Params& p, const Context& ctx)
-      : value_(p.get<int>("value", 3, "the value") + int(ctx.seed)) {}
+      : value_(p.get<int>("value", 3, "the value", in_range(-5, 50)) + int(ctx.seed)) {}
   int value() const override { return value_; }
 
  private:
@@ -38,6 +38,9 @@ class PickyWidget final : public TestWidget {
 }  // namespace
 
 MAPFBENCH_REGISTER(TestWidget, ConstWidget, "const", "returns its value parameter plus the seed")
+MAPFBENCH_REGISTER(TestWidget, ConstWidget, "const_ten", "const with value 10", {"value", "10"})
+MAPFBENCH_REGISTER(TestWidget, ConstWidget, "const_bad", "const with a misspelt default",
+                   {"valeu", "10"})
 MAPFBENCH_REGISTER(TestWidget, PickyWidget, "picky", "cannot be built with defaults")
 
 namespace {
@@ -54,7 +57,7 @@ std::string error_of(const std::function<void()>& f) {
 TEST(Registry, CreatesByNameWithParamsAndContext) {
   auto& reg = Registry<TestWidget>::instance();
   EXPECT_TRUE(reg.contains("const"));
-  EXPECT_EQ(reg.names(), (std::vector<std::string>{"const", "picky"}));
+  EXPECT_EQ(reg.names(), (std::vector<std::string>{"const", "const_bad", "const_ten", "picky"}));
   EXPECT_EQ(reg.doc("const"), "returns its value parameter plus the seed");
   Params p;
   p.set("value", "10");
@@ -65,7 +68,7 @@ TEST(Registry, CreatesByNameWithParamsAndContext) {
 TEST(Registry, UnknownNameListsTheRegisteredOnes) {
   Params p;
   EXPECT_EQ(error_of([&] { Registry<TestWidget>::instance().create("cosnt", p, Context{}); }),
-            "unknown test_widget 'cosnt'; available: const, picky");
+            "unknown test_widget 'cosnt'; available: const, const_bad, const_ten, picky");
 }
 
 TEST(Registry, UnknownPlannerListsEveryRegisteredPlanner) {
@@ -88,14 +91,49 @@ TEST(Registry, DuplicateNameIsAnError) {
             "duplicate registration of test_widget 'const'");
 }
 
+TEST(Registry, OneClassUnderSeveralNamesWithTheirOwnDefaults) {
+  auto& reg = Registry<TestWidget>::instance();
+  Params ten;
+  EXPECT_EQ(reg.create("const_ten", ten, Context{2, 1})->value(), 12);
+  ten.finish();
+  EXPECT_EQ(ten.specs()[0].default_value, "10");
+  EXPECT_EQ(ten.resolved().dump(), R"({"value":10})");
+  Params given;
+  given.set("value", "1");
+  EXPECT_EQ(reg.create("const_ten", given, Context{})->value(), 1);  // a given value still wins
+  Params plain;
+  EXPECT_EQ(reg.create("const", plain, Context{})->value(), 3);  // the class's own default
+  Params out_of_range;
+  out_of_range.set("value", "51", "--set value");
+  EXPECT_EQ(error_of([&] { reg.create("const_ten", out_of_range, Context{}); }),
+            "--set value: parameters: parameter 'value' expects an int in [-5, 50], got 51");
+}
+
 TEST(Registry, DescribeReportsParametersAndFactoriesThatNeedThem) {
   const Json d = Registry<TestWidget>::instance().describe();
-  ASSERT_EQ(d.size(), 2u);
+  ASSERT_EQ(d.size(), 4u);
   EXPECT_EQ(d[0]["name"], "const");
-  EXPECT_EQ(d[0]["params"][0].dump(),
-            R"({"key":"value","type":"int","default":"3","doc":"the value"})");
-  EXPECT_EQ(d[1]["name"], "picky");
-  EXPECT_EQ(d[1]["params"][0]["doc"], "cannot describe: test_widget 'picky': size <= 0");
+  EXPECT_EQ(
+      d[0]["params"][0].dump(),
+      R"({"key":"value","type":"int","default":"3","range":"in [-5, 50]","doc":"the value"})");
+  EXPECT_EQ(d[1]["name"], "const_bad");
+  EXPECT_EQ(d[1]["params"][0]["doc"],
+            "cannot describe: the registered defaults of test_widget 'const_bad': no parameter "
+            "'valeu'");
+  EXPECT_EQ(d[2]["name"], "const_ten");
+  EXPECT_EQ(d[2]["params"][0]["default"], "10");
+  EXPECT_EQ(d[3]["name"], "picky");
+  EXPECT_EQ(d[3]["params"][0]["doc"], "cannot describe: test_widget 'picky': size <= 0");
+}
+
+// Every real component builds with its defaults and reads every default it registers.
+TEST(ComponentCatalog, EveryRegisteredComponentDescribesItself) {
+  for (const auto& role : component_catalog()) {
+    if (role["role"] == "test_widget") continue;
+    for (const auto& c : role["components"])
+      for (const auto& p : c["params"])
+        EXPECT_NE(p["key"], "?") << role["role"] << " '" << c["name"] << "': " << p["doc"];
+  }
 }
 
 TEST(ComponentCatalog, ListsPlannersFirstThenEveryRole) {

@@ -81,7 +81,8 @@ TEST(SweepConfig, UnknownPlannerAndParameterFailAtExpansion) {
   EXPECT_THAT(
       error_of(tiny_header() +
                "agents: [2]\nplanners:\n  - planner: pibt\n    params: {max_steps: lots}\n"),
-      StartsWith("cfg.yaml:6: planner 'pibt': parameter 'max_steps' expects int, got 'lots'"));
+      StartsWith(
+          "cfg.yaml:6: planner 'pibt': parameter 'max_steps' expects an int >= 1, got 'lots'"));
 }
 
 TEST(SweepConfig, BudgetMatchMustNameAnEntry) {

@@ -42,14 +42,49 @@ print(', '.join(p['key'] for r in cat if r['role']=='planner' for c in r['compon
 [[ "$planners" == *pibt* ]] || fail "pibt missing from list --json: $planners"
 run 0 "$bin" list
 grep -q "max_steps" "$tmp/out" || fail "list does not show pibt's max_steps"
+# Each parameter's declared range, in the listing and its JSON form; each name's own defaults.
+grep -Eq "^ +horizon +int >= 1 += 10 " "$tmp/out" || fail "list does not show fhhf's horizon range"
+grep -Eq "^ +restart_prob +float in \[0, 1\] += 0.001 " "$tmp/out" ||
+  fail "list does not show lacam's restart_prob range"
+param_field() {  # planner key field: one parameter's field from list --json
+  "$py" -c "
+import json,sys
+cat=json.load(open(sys.argv[1]))
+print(next(p[sys.argv[4]] for r in cat if r['role']=='planner' for c in r['components']
+           if c['name']==sys.argv[2] for p in c['params'] if p['key']==sys.argv[3]))" \
+    "$tmp/catalog.json" "$@"
+}
+[[ "$(param_field pibt max_steps range)" == ">= 1" ]] || fail "list --json: pibt max_steps range"
+[[ "$(param_field fhhf grouper.radius range)" == ">= -1" ]] || fail "list --json: grouper.radius"
+[[ "$(param_field lacam pibt_runs default)" == "1" ]] || fail "list --json: lacam pibt_runs"
+[[ "$(param_field lacam_star pibt_runs default)" == "10" ]] || fail "list --json: lacam_star pibt_runs"
 
 # --- bad input: exit 2 and one line naming the problem ------------------------------------------
 expect_error "error: unknown planner 'nope'; available: $planners" \
   "$bin" solve "${corridor[@]}" --agents 1 --planner nope
 expect_error "error: --set max_step: planner 'pibt': unknown parameter 'max_step'; accepted: $pibt_keys" \
   "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_step=3
-expect_error "error: --set max_steps: planner 'pibt': parameter 'max_steps' expects int, got 'many'" \
+expect_error "error: --set max_steps: planner 'pibt': parameter 'max_steps' expects an int >= 1, got 'many'" \
   "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_steps=many
+# Declared ranges: the range in words, the component, the key and where the value came from.
+expect_error "error: --set horizon: planner 'fhhf': parameter 'horizon' expects an int >= 1, got -3" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner fhhf --set horizon=-3
+expect_error "error: --set horizon: planner 'fhhf': parameter 'horizon' expects an int in [1, 2147483647], got 4294967296" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner fhhf --set horizon=4294967296
+expect_error "error: --set max_steps: planner 'pibt': parameter 'max_steps' expects an int >= 1, got -1" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_steps=-1
+expect_error "error: --set grouper.radius: planner 'fhhf': parameter 'grouper.radius' expects an int >= -1, got -2" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner fhhf --set grouper.radius=-2
+expect_error "error: --set restart_prob: planner 'lacam_star': parameter 'restart_prob' expects a float in [0, 1], got 1.5" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner lacam_star --set restart_prob=1.5
+expect_error "error: --set congestion.growth: planner 'fhhf': parameter 'congestion.growth' expects a finite float >= 1, got .inf" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner fhhf --set congestion.growth=.inf
+printf 'name: s\nmaps: [%s/tests/data/corridor.map]\nscenarios: {files: %s/tests/data/corridor.scen}\nagents: [1]\nplanners:\n  - planner: pibt\n    params: {max_steps: 0}\n' "$PWD" "$PWD" >"$tmp/sweep.yaml"
+expect_error "error: $tmp/sweep.yaml:7: planner 'pibt': parameter 'max_steps' expects an int >= 1, got 0" \
+  "$bin" sweep "$tmp/sweep.yaml" --dry-run --out "$tmp/sweep"
+# fhhf's documented default radius -1 ("the planner's horizon") can be given explicitly.
+run 0 "$bin" solve "${corridor[@]}" --agents 1 --planner fhhf --set grouper.radius=-1
+[[ "$(json_field valid)" == "True" ]] || fail "fhhf with grouper.radius=-1 not valid"
 expect_error "error: --set 'max_steps': expected key=value" \
   "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_steps
 expect_error "error: tests/data/corridor.scen: 3 agents requested but the scenario has only 2" \

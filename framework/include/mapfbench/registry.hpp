@@ -1,6 +1,7 @@
 // Name -> factory registries, one per interface (planners, and each FHHF stage role). Each
-// component registers itself with one MAPFBENCH_REGISTER line beside its class; the map is a
-// function-local static, so registration order across files never matters.
+// component registers itself with one MAPFBENCH_REGISTER line beside its class, and one class may
+// be registered under several names with per-name defaults; the map is a function-local static,
+// so registration order across files never matters.
 #pragma once
 
 #include <algorithm>
@@ -43,6 +44,7 @@ class Registry {
   struct Entry {
     std::string doc;
     Factory factory;
+    ParamDefaults defaults;  // this name's defaults, over the ones the class declares
   };
 
   static Registry& instance() {
@@ -50,8 +52,9 @@ class Registry {
     return registry;
   }
 
-  bool add(const std::string& name, const std::string& doc, Factory factory) {
-    if (!entries_.emplace(name, Entry{doc, std::move(factory)}).second)
+  bool add(const std::string& name, const std::string& doc, Factory factory,
+           ParamDefaults defaults = {}) {
+    if (!entries_.emplace(name, Entry{doc, std::move(factory), std::move(defaults)}).second)
       throw Error("duplicate registration of " + std::string(Interface::kRole) + " '" + name + "'");
     return true;
   }
@@ -66,21 +69,30 @@ class Registry {
 
   const std::string& doc(const std::string& name) const { return lookup(name).doc; }
 
-  // Builds every component with default parameters and reports what each one declared.
+  // Builds every component with default parameters and reports what each one declared; a
+  // registered default for a key the component never reads is reported as an error.
   Json describe() const {
     Json out = Json::array();
     for (const auto& [name, e] : entries_) {
-      Params p;
+      Params p = Params::from_yaml(YAML::Node(), std::string(Interface::kRole) + " '" + name + "'");
       Json params = Json::array();
       try {
+        p.set_defaults(e.defaults, defaults_source(name));
         auto obj = e.factory(p, Context{});
+        if (const auto unused = p.unused_defaults(); !unused.empty())
+          throw Error(defaults_source(name) + ": no parameter '" + unused.front() + "'");
         for (const auto& s : p.specs())
-          params.push_back(
-              {{"key", s.key}, {"type", s.type}, {"default", s.default_value}, {"doc", s.doc}});
+          params.push_back({{"key", s.key},
+                            {"type", s.type},
+                            {"default", s.default_value},
+                            {"range", s.range},
+                            {"doc", s.doc}});
       } catch (const std::exception& ex) {
+        params = Json::array();
         params.push_back({{"key", "?"},
                           {"type", "?"},
                           {"default", "?"},
+                          {"range", ""},
                           {"doc", std::string("cannot describe: ") + ex.what()}});
       }
       out.push_back({{"name", name}, {"doc", e.doc}, {"params", params}});
@@ -91,7 +103,9 @@ class Registry {
   // Builds `name` from `params` (the caller calls params.finish() once the whole tree is built).
   std::unique_ptr<Interface> create(const std::string& name, Params& params,
                                     const Context& ctx) const {
-    return lookup(name).factory(params, ctx);
+    const Entry& e = lookup(name);
+    params.set_defaults(e.defaults, defaults_source(name));
+    return e.factory(params, ctx);
   }
 
  private:
@@ -105,6 +119,9 @@ class Registry {
     }
     return it->second;
   }
+  static std::string defaults_source(const std::string& name) {
+    return "the registered defaults of " + std::string(Interface::kRole) + " '" + name + "'";
+  }
   Registry() {
     RegistryIndex::roles().push_back({Interface::kRole, [this] { return describe(); }});
   }
@@ -116,13 +133,20 @@ class Registry {
 #define MAPFBENCH_CONCAT_INNER(a, b) a##b
 #define MAPFBENCH_CONCAT(a, b) MAPFBENCH_CONCAT_INNER(a, b)
 
-// MAPFBENCH_REGISTER(Interface, Class, "name", "one-line doc"): Class must have a constructor
-// Class(mapfbench::Params&, const mapfbench::Context&) reading its parameters.
-#define MAPFBENCH_REGISTER(Interface, Class, name, doc)                          \
-  namespace {                                                                    \
-  [[maybe_unused]] const bool MAPFBENCH_CONCAT(kRegistered_, __LINE__) =         \
-      ::mapfbench::Registry<Interface>::instance().add(                          \
-          name, doc, [](::mapfbench::Params& p, const ::mapfbench::Context& c) { \
-            return std::unique_ptr<Interface>(std::make_unique<Class>(p, c));    \
-          });                                                                    \
+// MAPFBENCH_REGISTER(Interface, Class, "name", "one-line doc"[, {"key", "value"}...]): Class must
+// have a constructor Class(mapfbench::Params&, const mapfbench::Context&) reading its parameters.
+// The optional {key, value} pairs are this name's defaults (values written as for --set), used
+// wherever the user gives no value; `mapfbench list` shows them. So one class serves several
+// names, one line each:
+//   MAPFBENCH_REGISTER(Planner, LacamPlanner, "lacam", "first solution")
+//   MAPFBENCH_REGISTER(Planner, LacamPlanner, "lacam_star", "anytime", {"anytime", "true"})
+#define MAPFBENCH_REGISTER(Interface, Class, name, doc, ...)                  \
+  namespace {                                                                 \
+  [[maybe_unused]] const bool MAPFBENCH_CONCAT(kRegistered_, __LINE__) =      \
+      ::mapfbench::Registry<Interface>::instance().add(                       \
+          name, doc,                                                          \
+          [](::mapfbench::Params& p, const ::mapfbench::Context& c) {         \
+            return std::unique_ptr<Interface>(std::make_unique<Class>(p, c)); \
+          },                                                                  \
+          ::mapfbench::ParamDefaults{__VA_ARGS__});                           \
   }
