@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // One line, like every other bad input ("error: --threads: expects an int >= 1, got 0").
+    std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
   try {

@@ -48,26 +48,35 @@ const bool kRegistered = register_command(
       wh->add_option("--name", wo->name,
                      "start from a MovingAI name, warehouse-<shelf_cols>-<shelf_rows>-"
                      "<shelf_length>-<shelf_width>-<corridor> (default warehouse-10-20-10-2-1)");
-      wh->add_option("--shelf-cols", wo->shelf_cols, "shelf blocks per row (along x)");
-      wh->add_option("--shelf-rows", wo->shelf_rows, "rows of shelf blocks (along y)");
-      wh->add_option("--shelf-length", wo->shelf_length, "cells per shelf block along x");
-      wh->add_option("--shelf-width", wo->shelf_width, "cells per shelf block along y");
-      wh->add_option("--corridor", wo->corridor, "free cells between shelf blocks");
+      wh->add_option("--shelf-cols", wo->shelf_cols, "shelf blocks per row (along x)")
+          ->transform(within<int>(at_least(1)));
+      wh->add_option("--shelf-rows", wo->shelf_rows, "rows of shelf blocks (along y)")
+          ->transform(within<int>(at_least(1)));
+      wh->add_option("--shelf-length", wo->shelf_length, "cells per shelf block along x")
+          ->transform(within<int>(at_least(1)));
+      wh->add_option("--shelf-width", wo->shelf_width, "cells per shelf block along y")
+          ->transform(within<int>(at_least(1)));
+      wh->add_option("--corridor", wo->corridor, "free cells between shelf blocks")
+          ->transform(within<int>(at_least(1)));
       wh->add_option("--border", wo->border,
-                     "free columns left and right of the shelves (default 25 * corridor)");
+                     "free columns left and right of the shelves (default 25 * corridor)")
+          ->transform(within<int>(at_least(0)));
       wh->add_option("--output,-o", wo->output, "the .map file to write")->required();
 
       auto ro = std::make_shared<RandomOptions>();
       CLI::App* rnd = map->add_subcommand("random", "Uniformly random obstacles");
       rnd->add_option("--width", ro->width, "columns")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+          ->transform(within<int>(at_least(1)));
       rnd->add_option("--height", ro->height, "rows")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
-      rnd->add_option("--obstacles", ro->obstacles, "obstacle ratio in [0, 1)")
-          ->capture_default_str();
-      rnd->add_option("--seed", ro->seed, "random seed")->capture_default_str();
+          ->transform(within<int>(at_least(1)));
+      rnd->add_option("--obstacles", ro->obstacles, "obstacle ratio")
+          ->capture_default_str()
+          ->transform(within<double>(in_half_open_range(0.0, 1.0)));
+      rnd->add_option("--seed", ro->seed, "random seed")
+          ->capture_default_str()
+          ->transform(within<uint64_t>({}));
       rnd->add_option("--output,-o", ro->output, "the .map file to write")->required();
 
       auto so = std::make_shared<ScenOptions>();
@@ -78,8 +87,10 @@ const bool kRegistered = register_command(
       scen->add_option("--map", so->map, "MovingAI .map file")->required();
       scen->add_option("--agents,-N", so->agents, "number of agents")
           ->required()
-          ->check(CLI::PositiveNumber);
-      scen->add_option("--seed", so->seed, "random seed")->capture_default_str();
+          ->transform(within<int>(at_least(1)));
+      scen->add_option("--seed", so->seed, "random seed")
+          ->capture_default_str()
+          ->transform(within<uint64_t>({}));
       scen->add_option("--output,-o", so->output, "the .scen file to write")->required();
 
       return [wh, rnd, scen, wo, ro, so]() {

@@ -27,17 +27,19 @@ const bool kRegistered = register_command(
       sub.add_option("--scen", o->scen, "MovingAI .scen file")->required();
       sub.add_option("--agents,-N", o->agents, "number of agents (the first N of the scenario)")
           ->required()
-          ->check(CLI::PositiveNumber);
+          ->transform(within<int>(at_least(1)));
       sub.add_option("--planner,-p", o->planner, "registered planner (see `mapfbench list`)")
           ->required();
       sub.add_option("--set", o->sets, "planner parameter key=value (repeatable)");
-      sub.add_option("--seed", o->seed, "random seed")->capture_default_str();
+      sub.add_option("--seed", o->seed, "random seed")
+          ->capture_default_str()
+          ->transform(within<uint64_t>({}));
       sub.add_option("--threads,-t", o->threads, "threads for the planner")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+          ->transform(within<int>(at_least(1)));
       sub.add_option("--time-limit", o->time_limit, "time limit in seconds")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+          ->transform(within<double>(greater_than(0.0)));
       sub.add_option("--output,-o", o->output, "write the solution in LaCAM format to FILE");
       sub.add_option("--label", o->label, "label recorded in the result (default: planner)");
       return [o]() {

@@ -46,7 +46,7 @@ const bool kRegistered = register_command(
       sub.add_option("--out,-o", o->out, "output folder (default: results/<config name>)");
       sub.add_option("--jobs,-j", o->jobs, "runs at once, each with its own threads")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+          ->transform(within<int>(at_least(1)));
       sub.add_option("--shard", o->shard, "run only shard I of N (I/N, I from 0)");
       sub.add_flag("--resume", o->resume, "continue: skip runs already in results.jsonl");
       sub.add_flag("--dry-run", o->dry_run, "print the runs and their count, run nothing");

@@ -35,7 +35,7 @@ const bool kRegistered = register_command(
       sub.add_option("--scen", o->scen, "MovingAI .scen file")->required();
       sub.add_option("--agents,-N", o->agents, "number of agents (the first N of the scenario)")
           ->required()
-          ->check(CLI::PositiveNumber);
+          ->transform(within<int>(at_least(1)));
       sub.add_option("--solution,-s", o->solution, "solution in LaCAM format (solve --output)")
           ->required();
       sub.add_flag("--json", o->json, "print the verdict as one JSON object");

@@ -108,11 +108,28 @@ printf 'version 1\n0\tcorridor.map\t8\t3\t0\t1\t6\t1\t6\n' >"$tmp/size.scen"
 expect_error "error: $tmp/size.scen:2: scenario map size 8x3 differs from the map's 7x3" \
   "$bin" solve --map tests/data/corridor.map --scen "$tmp/size.scen" --agents 1 --planner pibt
 
-# Command-line syntax errors are bad input too.
-run 2 "$bin" solve "${corridor[@]}" --planner pibt
-grep -q -- "--agents is required" "$tmp/err" || fail "missing --agents not reported"
-run 2 "$bin" solve "${corridor[@]}" --agents 0 --planner pibt
+# Command-line syntax errors are bad input too: one line, the range in words.
+expect_error "error: --agents is required" "$bin" solve "${corridor[@]}" --planner pibt
+expect_error "error: --agents: expects an int >= 1, got 0" \
+  "$bin" solve "${corridor[@]}" --agents 0 --planner pibt
+expect_error "error: --threads: expects an int >= 1, got 0" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --threads 0
+expect_error "error: --threads: expects an int >= 1, got 'two'" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --threads two
+expect_error "error: --time-limit: expects a float > 0, got 0" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --time-limit 0
+expect_error "error: --time-limit: expects a finite float > 0, got nan" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --time-limit nan
+expect_error "error: --seed: expects an int >= 0, got -1" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --seed -1
+expect_error "error: --agents: expects an int >= 1, got 0" \
+  "$bin" validate "${corridor[@]}" --agents 0 --solution x
+expect_error "error: --jobs: expects an int >= 1, got 0" "$bin" sweep x.yaml --jobs 0
+expect_error "error: The following argument was not expected: --bogus" \
+  "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --bogus
 run 2 "$bin"
+[[ "$(wc -l <"$tmp/err")" -eq 1 && "$(cat "$tmp/err")" == error:* ]] ||
+  fail "no subcommand: expected one error line, got '$(cat "$tmp/err")'"
 
 # --- solve: exit 0 solved and valid, 1 not solved; the result is the last stdout line ----------
 run 0 "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --seed 3 --output "$tmp/sol.txt"

@@ -48,9 +48,13 @@ expect_error() {  # expected exit code, expected stderr line, command...
 }
 expect_error 2 "error: warehouse name 'warehouse-1-2': expected warehouse-<shelf_cols>-<shelf_rows>-<shelf_length>-<shelf_width>-<corridor> with positive integers, e.g. warehouse-10-20-10-2-1" \
   "$bin" generate map warehouse --name warehouse-1-2 --output "$tmp/x.map"
-expect_error 2 "error: random map: obstacle ratio must be in [0, 1), got 1.500000" \
+expect_error 2 "error: --obstacles: expects a float in [0, 1), got 1.5" \
   "$bin" generate map random --obstacles 1.5 --output "$tmp/x.map"
+expect_error 2 "error: --shelf-rows: expects an int >= 1, got 0" \
+  "$bin" generate map warehouse --shelf-rows 0 --output "$tmp/x.map"
+expect_error 2 "error: --seed: expects an int >= 0, got -1" \
+  "$bin" generate scen --map "$tmp/a.map" --agents 1 --seed -1 --output "$tmp/x.scen"
 expect_error 2 "error: random scenario: 500 agents do not fit: the largest connected component of a.map has 159 cells" \
   "$bin" generate scen --map "$tmp/a.map" --agents 500 --output "$tmp/x.scen"
-expect_error 2 "--output is required" "$bin" generate map random
+expect_error 2 "error: --output is required" "$bin" generate map random
 echo "data_generate: ok"
