@@ -28,8 +28,8 @@ LacamOptions LacamOptions::read(Params& p) {
                            at_least(1));
   o.restart_prob = p.get<double>("restart_prob", d.restart_prob,
                                  "probability that reaching an already known configuration pushes "
-                                 "the initial configuration instead (random restart; LaCAM2 uses "
-                                 "0.001, Engineering LaCAM* 0.1)",
+                                 "the initial configuration instead (random restart; LaCAM2 and "
+                                 "LaCAM3 both run with 0.001)",
                                  in_range(0.0, 1.0));
   o.random_insert_prob =
       p.get<double>("random_insert_prob", d.random_insert_prob,

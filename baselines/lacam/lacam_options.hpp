@@ -18,7 +18,7 @@ struct LacamOptions {
   double restart_prob = 0.001;        // reaching a known configuration: restart from the start
   double random_insert_prob = 0.0;    // after the first solution: expand a random open node
   bool refine = false;                // LNS refinement of the incumbent (anytime only)
-  int refiners = 2;                   // independent refiners per round, run in parallel
+  int refiners = 4;                   // independent refiners per round, run in parallel
   int refine_max_subset = 30;         // the largest subset a refiner re-plans at once
   int search_iters_per_refine = 100;  // search iterations between refinement rounds
 

@@ -1,5 +1,6 @@
 // The `lacam` and `lacam_star` planners: one LacamSearch under two names (vanilla LaCAM, AAAI-23,
-// stopping at the first solution; engineered anytime LaCAM*, IJCAI-23/AAMAS-24).
+// stopping at the first solution; engineered anytime LaCAM*, IJCAI-23/AAMAS-24, whose defaults are
+// the ones Kei18/lacam3 runs with: its main.cpp and its published experiment configurations).
 #include "baselines/lacam/lacam_search.hpp"
 #include "mapfbench/registry.hpp"
 
@@ -34,6 +35,6 @@ MAPFBENCH_REGISTER(Planner, LacamPlanner, "lacam_star",
                    "LaCAM* (Okumura, IJCAI-23) anytime, with the Engineering LaCAM* options "
                    "(AAMAS-24) on",
                    {"anytime", "true"}, {"swap", "true"}, {"scatter", "true"}, {"pibt_runs", "10"},
-                   {"restart_prob", "0.1"}, {"random_insert_prob", "0.01"}, {"refine", "true"})
+                   {"random_insert_prob", "0.01"}, {"refine", "true"})
 
 }  // namespace mapfbench::baselines

@@ -22,6 +22,6 @@ run "lacam_star (all on)" --planner lacam_star "${M[@]}" --time-limit 10
 run "lacam_star - swap" --planner lacam_star --set swap=false "${M[@]}" --time-limit 10
 run "lacam_star - scatter" --planner lacam_star --set scatter=false "${M[@]}" --time-limit 10
 run "lacam_star - pibt_runs (1)" --planner lacam_star --set pibt_runs=1 "${M[@]}" --time-limit 10
-run "lacam_star - random insertion (0, restart 0.001)" --planner lacam_star \
-  --set random_insert_prob=0 --set restart_prob=0.001 "${M[@]}" --time-limit 10
+run "lacam_star - random insertion (0)" --planner lacam_star \
+  --set random_insert_prob=0 "${M[@]}" --time-limit 10
 run "lacam_star - refine" --planner lacam_star --set refine=false "${M[@]}" --time-limit 10
