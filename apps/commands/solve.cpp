@@ -15,6 +15,7 @@ struct SolveOptions {
   uint64_t seed = 0;
   int threads = 1;
   double time_limit = 60.0;
+  double step_time_limit = 0;  // ms; 0 = none
   std::vector<std::string> sets;
   bool quiet = false;
 };
@@ -40,6 +41,10 @@ const bool kRegistered = register_command(
       sub.add_option("--time-limit", o->time_limit, "time limit in seconds")
           ->capture_default_str()
           ->transform(within<double>(greater_than(0.0)));
+      sub.add_option("--step-time-limit", o->step_time_limit,
+                     "online planners: wall time one step may take, in ms (steps over it are "
+                     "counted as step_overruns)")
+          ->transform(within<double>(greater_than(0.0)));
       sub.add_option("--output,-o", o->output, "write the solution in LaCAM format to FILE");
       sub.add_option("--label", o->label, "label recorded in the result (default: planner)");
       return [o]() {
@@ -63,6 +68,7 @@ const bool kRegistered = register_command(
         spec.seed = o->seed;
         spec.threads = o->threads;
         spec.time_limit_s = o->time_limit;
+        if (o->step_time_limit > 0) spec.step_time_limit_ms = o->step_time_limit;
         RunOutcome out = run_one(spec);
         if (!o->output.empty()) {
           const auto& inst = *out.instance;

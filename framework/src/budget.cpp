@@ -31,9 +31,24 @@ Budget& Budget::with_max_steps(int steps) {
   return *this;
 }
 
+Budget& Budget::with_step_time_limit(double ms) {
+  step_time_limit_ms_ = std::min(step_time_limit_ms_, ms);
+  return *this;
+}
+
+void Budget::begin_step(Clock::time_point start) {
+  if (!has_step_time_limit()) return;
+  step_deadline_ = start + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double, std::milli>(step_time_limit_ms_));
+}
+
 Budget Budget::combined(const Budget& other) const {
   Budget b = *this;
   if (other.deadline_) b.with_deadline(*other.deadline_);
+  if (other.step_deadline_)
+    b.step_deadline_ = b.step_deadline_ ? std::min(*b.step_deadline_, *other.step_deadline_)
+                                        : other.step_deadline_;
+  b.step_time_limit_ms_ = std::min(step_time_limit_ms_, other.step_time_limit_ms_);
   b.max_nodes_ = std::min(max_nodes_, other.max_nodes_);
   b.max_steps_ = std::min(max_steps_, other.max_steps_);
   b.shared_.insert(b.shared_.end(), other.shared_.begin(), other.shared_.end());
@@ -48,6 +63,7 @@ bool Budget::cancelled() const {
 
 std::optional<Clock::time_point> Budget::deadline() const {
   std::optional<Clock::time_point> d = deadline_;
+  if (step_deadline_) d = d ? std::min(*d, *step_deadline_) : step_deadline_;
   for (const auto& f : shared_) {
     const Clock::rep r = f->imposed.load(std::memory_order_relaxed);
     if (r == std::numeric_limits<Clock::rep>::max()) continue;

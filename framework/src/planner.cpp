@@ -36,6 +36,8 @@ PlanResult OnlinePlanner::solve(const Instance& instance, const Budget& budget, 
   const int limit = std::min(max_steps(), budget.max_steps());
   int t = 0;
   if (done()) obs.first_action();  // nothing to plan: the (empty) plan is executable at once
+  // The run's budget decides timeouts; step() sees a copy that also ends with the step.
+  Budget step_budget = budget;
   while (!done()) {
     if (t >= limit) {
       result.status = Status::failed;
@@ -48,7 +50,8 @@ PlanResult OnlinePlanner::solve(const Instance& instance, const Budget& budget, 
       break;
     }
     const auto t0 = Clock::now();
-    const Config& next = step(budget);
+    step_budget.begin_step(t0);
+    const Config& next = step(step_budget);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     if (t == 0) obs.first_action();
     obs.record_step(t, ms);

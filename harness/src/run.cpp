@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -75,6 +76,8 @@ std::string make_run_id(const RunSpec& spec, const Json& resolved_params) {
   key["seed"] = spec.seed;
   key["threads"] = spec.threads;
   key["time_limit_s"] = spec.time_limit_s;
+  // Only when set, so the ids of runs without a step limit stay what they were.
+  if (spec.step_time_limit_ms) key["step_time_limit_ms"] = *spec.step_time_limit_ms;
   if (!spec.budget_match.empty()) key["budget_match"] = spec.budget_match;
   return fmt::format("{:016x}", fnv1a(key.dump()));
 }
@@ -97,6 +100,8 @@ Json base_record(const RunSpec& spec, const std::string& run_id, const Json& par
   r["horizon"] = params.contains("horizon") ? params["horizon"] : Json(nullptr);
   r["threads"] = spec.threads;
   r["time_limit_s"] = spec.time_limit_s;
+  r["step_time_limit_ms"] =
+      spec.step_time_limit_ms ? Json(*spec.step_time_limit_ms) : Json(nullptr);
   r["budget_ms"] = spec.refine_budget_s ? Json(*spec.refine_budget_s * 1000.0) : Json(nullptr);
   r["matched_run_id"] = nullable(spec.matched_run_id);
   r["success"] = false;
@@ -106,7 +111,8 @@ Json base_record(const RunSpec& spec, const std::string& run_id, const Json& par
   for (const char* k : {"tnbe_ms", "total_ms", "soc", "soc_lb", "makespan", "makespan_lb"})
     r[k] = nullptr;
   r["steps"] = 0;
-  for (const char* k : {"step_ms_p50", "step_ms_p99", "step_ms_max"}) r[k] = nullptr;
+  for (const char* k : {"step_ms_p50", "step_ms_p99", "step_ms_max", "step_overruns"})
+    r[k] = nullptr;
   r["stats"] = Json::object();
   r["git_rev"] = git_revision();
   r["host"] = host_name();
@@ -138,7 +144,8 @@ TimedSolve solve_timed(const RunSpec& spec, Planner& planner, const Instance& in
   TimedSolve s;
   // The harness owns the threads: the planner's TBB work runs inside this arena.
   tbb::task_arena arena(std::max(1, spec.threads));
-  const Budget budget = Budget::seconds(spec.time_limit_s);
+  Budget budget = Budget::seconds(spec.time_limit_s);
+  if (spec.step_time_limit_ms) budget.with_step_time_limit(*spec.step_time_limit_ms);
   obs.restart();
   if (spec.refine_budget_s) {
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -158,7 +165,7 @@ TimedSolve solve_timed(const RunSpec& spec, Planner& planner, const Instance& in
   return s;
 }
 
-void record_times(Json& r, const TimedSolve& s, const Observer& obs) {
+void record_times(Json& r, const RunSpec& spec, const TimedSolve& s, const Observer& obs) {
   r["total_ms"] = s.total_ms;
   if (obs.first_action_ms()) r["tnbe_ms"] = *obs.first_action_ms();
   r["stats"] = s.result.stats.is_object() ? s.result.stats : Json::object();
@@ -173,6 +180,11 @@ void record_times(Json& r, const TimedSolve& s, const Observer& obs) {
     r["step_ms_p99"] = st.p99;
     r["step_ms_max"] = st.max;
     r["stats"]["step_ms_mean"] = st.mean;
+    if (spec.step_time_limit_ms) {
+      const double limit = *spec.step_time_limit_ms;
+      r["step_overruns"] = std::count_if(obs.step_ms().begin(), obs.step_ms().end(),
+                                         [limit](double ms) { return ms > limit; });
+    }
   }
 }
 
@@ -218,7 +230,7 @@ RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance
   Json r = base_record(spec, run_id, rp.params, rp.components);
   Observer obs;
   TimedSolve solved = solve_timed(spec, *rp.planner, *instance, obs);
-  record_times(r, solved, obs);
+  record_times(r, spec, solved, obs);
 
   DistanceTable dist(*instance->grid, instance->goals);
   Metrics bounds;

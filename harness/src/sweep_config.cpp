@@ -423,8 +423,9 @@ void entry_budget(const Where& w, const YAML::Node& budget, const std::string& k
 SweepPlannerEntry planner_entry(const Where& w, const YAML::Node& n, size_t i) {
   const std::string key = fmt::format("planners[{}]", i);
   require_map(w, n, key);
-  check_keys(w, n, "'" + key + "'",
-             {"planner", "label", "params", "budget", "time_limit_s", "threads"});
+  check_keys(
+      w, n, "'" + key + "'",
+      {"planner", "label", "params", "budget", "time_limit_s", "step_time_limit_ms", "threads"});
   SweepPlannerEntry e;
   e.where = at(w, n);
   e.index = int(i);
@@ -439,6 +440,11 @@ SweepPlannerEntry planner_entry(const Where& w, const YAML::Node& n, size_t i) {
     e.time_limit_s = as_float(w, n["time_limit_s"], key + ".time_limit_s");
     if (!(*e.time_limit_s > 0))
       type_fail(w, n["time_limit_s"], key + ".time_limit_s", "a positive number");
+  }
+  if (n["step_time_limit_ms"]) {
+    e.step_time_limit_ms = as_float(w, n["step_time_limit_ms"], key + ".step_time_limit_ms");
+    if (!(*e.step_time_limit_ms > 0))
+      type_fail(w, n["step_time_limit_ms"], key + ".step_time_limit_ms", "a positive number");
   }
   if (n["threads"]) e.threads = as_positive_int(w, n["threads"], key + ".threads");
   return e;
@@ -622,6 +628,13 @@ void parse_time_limit(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
   if (!(cfg.time_limit_s > 0)) type_fail(*v.where, v.node, "time_limit_s", "a positive number");
 }
 
+void parse_step_time_limit(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (!v) return;
+  cfg.step_time_limit_ms = as_float(*v.where, v.node, "step_time_limit_ms");
+  if (!(*cfg.step_time_limit_ms > 0))
+    type_fail(*v.where, v.node, "step_time_limit_ms", "a positive number");
+}
+
 void parse_threads(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
   if (v) cfg.threads = as_positive_int(*v.where, v.node, "threads");
 }
@@ -737,6 +750,7 @@ constexpr TopKey kTopKeys[] = {
     {"seeds", Pass::kAxes, parse_seeds},
     {"repeats", Pass::kAxes, nullptr},  // the other spelling of seeds: read by parse_seeds
     {"time_limit_s", Pass::kSettings, parse_time_limit},
+    {"step_time_limit_ms", Pass::kSettings, parse_step_time_limit},
     {"threads", Pass::kSettings, parse_threads},
     {"isolation", Pass::kSettings, parse_isolation},
     {"memory_limit_mb", Pass::kSettings, parse_memory_limit},

@@ -187,6 +187,8 @@ SweepRun make_run(const Expansion& x, const SweepInstance& inst, size_t vi) {
   r.spec.seed = inst.seed;
   r.spec.threads = e.threads.value_or(x.cfg.threads);
   r.spec.time_limit_s = e.time_limit_s.value_or(x.cfg.time_limit_s);
+  r.spec.step_time_limit_ms =
+      e.step_time_limit_ms ? e.step_time_limit_ms : x.cfg.step_time_limit_ms;
   r.map_name = inst.map.name;
   r.horizon = v.horizon;
   r.entry = v.entry;

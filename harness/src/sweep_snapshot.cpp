@@ -119,6 +119,7 @@ Json plan_entry(const SweepPlan& plan, const SweepRun& r) {
   j["horizon"] = r.horizon ? Json(*r.horizon) : Json(nullptr);
   j["threads"] = r.spec.threads;
   j["time_limit_s"] = r.spec.time_limit_s;
+  if (r.spec.step_time_limit_ms) j["step_time_limit_ms"] = *r.spec.step_time_limit_ms;
   j["matched_run_id"] = r.matched ? Json(plan.runs[*r.matched].run_id) : Json(nullptr);
   return j;
 }
@@ -155,6 +156,8 @@ Json planners_json(const SweepConfig& cfg, const SweepPlan& plan) {
     j["label"] = e.label;
     j["planner"] = e.planner;
     j["threads"] = e.threads.value_or(cfg.threads);
+    if (const auto st = e.step_time_limit_ms ? e.step_time_limit_ms : cfg.step_time_limit_ms)
+      j["step_time_limit_ms"] = *st;
     if (e.budget_match.empty()) {
       j["time_limit_s"] = e.time_limit_s.value_or(cfg.time_limit_s);
     } else {
@@ -199,6 +202,8 @@ Json sweep_snapshot(const SweepConfig& cfg, const SweepPlan& plan, const Json& i
   sweep["horizons"] = cfg.horizons;
   sweep["seeds"] = cfg.seeds;
   sweep["time_limit_s"] = cfg.time_limit_s;
+  sweep["step_time_limit_ms"] =
+      cfg.step_time_limit_ms ? Json(*cfg.step_time_limit_ms) : Json(nullptr);
   sweep["threads"] = cfg.threads;
   sweep["isolation"] = cfg.isolation;
   sweep["memory_limit_mb"] = cfg.memory_limit_mb;

@@ -48,6 +48,30 @@ TEST(Budget, CombineTakesTheTighterOfEachLimit) {
   EXPECT_TRUE(a.combined(Budget::milliseconds(-1)).expired());
 }
 
+TEST(Budget, AStepLimitBoundsTheDeadlineOnlyOnceAStepBegins) {
+  Budget b = Budget::seconds(3600);
+  EXPECT_FALSE(b.has_step_time_limit());
+  EXPECT_EQ(b.step_time_limit_ms(), std::numeric_limits<double>::infinity());
+  b.begin_step(Clock::now());  // no limit: nothing changes
+  EXPECT_GT(b.remaining_ms(), 1000.0);
+
+  b.with_step_time_limit(50).with_step_time_limit(200);
+  EXPECT_TRUE(b.has_step_time_limit());
+  EXPECT_EQ(b.step_time_limit_ms(), 50);
+  EXPECT_GT(b.remaining_ms(), 1000.0);  // no step has begun
+  const auto start = Clock::now() - std::chrono::hours(1);
+  b.begin_step(start);  // a step that began an hour ago is long over
+  EXPECT_TRUE(b.expired());
+  EXPECT_EQ(*b.deadline(), start + std::chrono::milliseconds(50));
+  b.begin_step(Clock::now() + std::chrono::hours(1));  // the next step: the run's deadline again
+  EXPECT_FALSE(b.expired());
+
+  Budget other;
+  other.with_step_time_limit(20);
+  EXPECT_EQ(b.combined(other).step_time_limit_ms(), 20);
+  EXPECT_EQ(other.combined(b).step_time_limit_ms(), 20);
+}
+
 TEST(Budget, CancelIsSharedWithCopiesAndCombinations) {
   const Budget a = Budget::seconds(3600);
   const Budget b = Budget::unlimited();

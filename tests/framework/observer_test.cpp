@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <thread>
+
 #include "mapfbench/distance_table.hpp"
 #include "mapfbench/online_planner.hpp"
 #include "tests/test_support.hpp"
@@ -78,7 +81,10 @@ class GreedyWalker final : public OnlinePlanner {
     cur_ = instance.starts;
     t_ = 0;
   }
-  const Config& step(const Budget&) override {
+  const Config& step(const Budget& budget) override {
+    step_limits_.push_back(budget.has_step_time_limit() ? budget.step_time_limit_ms() : -1);
+    step_deadlines_.push_back(budget.deadline());
+    if (sleep_ms_ > 0) std::this_thread::sleep_for(std::chrono::milliseconds(sleep_ms_));
     for (int i = 0; i < inst_->num_agents(); ++i) {
       int32_t& c = cur_[size_t(i)];
       if (t_ == jump_at_) {
@@ -95,6 +101,10 @@ class GreedyWalker final : public OnlinePlanner {
   bool done() const override { return cur_ == inst_->goals; }
   int max_steps() const override { return max_steps_; }
   Json stats() const override { return {{"steps_taken", t_}}; }
+
+  int sleep_ms_ = 0;
+  std::vector<double> step_limits_;
+  std::vector<std::optional<Clock::time_point>> step_deadlines_;
 
  private:
   int max_steps_, jump_at_;
@@ -154,6 +164,30 @@ TEST_F(OnlineLoop, AnInvalidStepEndsTheRunAsFailed) {
   EXPECT_EQ(r.message,
             "planner produced an invalid step: agent 0 jumps from (1,0) to (5,0) between t=1 and "
             "t=2");
+}
+
+TEST_F(OnlineLoop, EachStepSeesItsOwnEndAndTheRunBudgetIsUntouched) {
+  GreedyWalker p(100, -1);
+  p.sleep_ms_ = 2;
+  Budget b = Budget::seconds(3600);
+  b.with_step_time_limit(1000);
+  Observer obs;
+  const PlanResult r = p.solve(inst_, b, obs);
+  EXPECT_EQ(r.status, Status::solved);
+  ASSERT_EQ(p.step_limits_.size(), 5u);
+  for (size_t t = 0; t < 5; ++t) {
+    EXPECT_EQ(p.step_limits_[t], 1000);
+    ASSERT_TRUE(p.step_deadlines_[t].has_value());
+    // Each step's deadline is its own start + 1 s, so it moves on with every (2 ms) step.
+    if (t > 0) {
+      EXPECT_GT(*p.step_deadlines_[t], *p.step_deadlines_[t - 1]);
+    }
+  }
+  EXPECT_GT(b.remaining_ms(), 1000.0 * 3000);  // the caller's budget keeps the run deadline
+  GreedyWalker q(100, -1);
+  q.solve(inst_, Budget::unlimited(), obs);
+  EXPECT_EQ(q.step_limits_[0], -1);
+  EXPECT_FALSE(q.step_deadlines_[0].has_value());
 }
 
 TEST_F(OnlineLoop, NothingToDoIsSolvedAtOnce) {

@@ -5,7 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
+#include "mapfbench/distance_table.hpp"
 #include "mapfbench/error.hpp"
+#include "mapfbench/online_planner.hpp"
 #include "tests/test_support.hpp"
 
 namespace mapfbench {
@@ -33,11 +38,42 @@ class TestThrowingPlanner final : public Planner {
   }
 };
 
+// Walks each agent greedily toward its goal (fine for one agent), sleeping `sleep_ms` per step:
+// a step is then surely longer than a step limit below that.
+class TestSlowStepsPlanner final : public OnlinePlanner {
+ public:
+  TestSlowStepsPlanner(Params& p, const Context&)
+      : sleep_ms_(p.get<int>("sleep_ms", 0, "sleep per step (ms)", at_least(0))) {}
+  void reset(const Instance& instance) override {
+    inst_ = &instance;
+    dist_ = std::make_unique<DistanceTable>(*instance.grid, instance.goals);
+    cur_ = instance.starts;
+  }
+  const Config& step(const Budget&) override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(sleep_ms_));
+    for (int i = 0; i < inst_->num_agents(); ++i)
+      for (int32_t v : inst_->grid->neighbors(cur_[size_t(i)]))
+        if (dist_->get(i, v) < dist_->get(i, cur_[size_t(i)])) cur_[size_t(i)] = v;
+    return cur_;
+  }
+  const Config& current() const override { return cur_; }
+  bool done() const override { return cur_ == inst_->goals; }
+  int max_steps() const override { return 1000; }
+
+ private:
+  int sleep_ms_;
+  const Instance* inst_ = nullptr;
+  std::unique_ptr<DistanceTable> dist_;
+  Config cur_;
+};
+
 }  // namespace
 
 // test_* planners exist only in the test binary; the conformance test skips them.
 MAPFBENCH_REGISTER(Planner, TestLiarPlanner, "test_liar", "claims solved with a jump (tests only)")
 MAPFBENCH_REGISTER(Planner, TestThrowingPlanner, "test_throws", "throws from solve (tests only)")
+MAPFBENCH_REGISTER(Planner, TestSlowStepsPlanner, "test_slow_steps",
+                   "an online planner that sleeps in every step (tests only)")
 
 namespace {
 
@@ -112,6 +148,30 @@ TEST(RunOne, BadParametersAreBadInput) {
         std::string(e.what()),
         "--set max_step: planner 'pibt': unknown parameter 'max_step'; accepted: " + accepted);
   }
+}
+
+TEST(RunOne, StepsOverTheStepTimeLimitAreCountedAsOverruns) {
+  RunSpec spec = corridor_spec("test_slow_steps");
+  spec.params.emplace_back("sleep_ms", YAML::Node(3));
+  const Json none = run_one(spec).record;
+  EXPECT_EQ(none["status"], "solved");
+  EXPECT_TRUE(none["step_time_limit_ms"].is_null());
+  EXPECT_TRUE(none["step_overruns"].is_null());
+
+  spec.step_time_limit_ms = 1;  // every 3 ms step is over it
+  const Json over = run_one(spec).record;
+  EXPECT_EQ(over["status"], "solved");
+  EXPECT_EQ(over["step_time_limit_ms"], 1.0);
+  EXPECT_EQ(over["steps"], 6);
+  EXPECT_EQ(over["step_overruns"], 6);
+  EXPECT_NE(over["run_id"], none["run_id"]);
+
+  spec.step_time_limit_ms = 60000;
+  EXPECT_EQ(run_one(spec).record["step_overruns"], 0);
+  // Offline planners have no steps to count.
+  RunSpec offline = corridor_spec("lacam");
+  offline.step_time_limit_ms = 1;
+  EXPECT_TRUE(run_one(offline).record["step_overruns"].is_null());
 }
 
 TEST(RunOne, RunIdDependsOnWhatDeterminesTheResult) {

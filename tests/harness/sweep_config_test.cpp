@@ -26,14 +26,30 @@ std::string error_of(const std::string& text) {
 TEST(SweepConfig, UnknownTopLevelKeyNamesFileLineAndAcceptedKeys) {
   EXPECT_EQ(error_of(tiny_header() + "agent: [2]\nplanners: [{planner: pibt}]\n"),
             "cfg.yaml:3: unknown key 'agent' in the sweep configuration; accepted: include, "
-            "name, maps, scenarios, agents, horizons, seeds, repeats, time_limit_s, threads, "
-            "isolation, memory_limit_mb, planners");
+            "name, maps, scenarios, agents, horizons, seeds, repeats, time_limit_s, "
+            "step_time_limit_ms, threads, isolation, memory_limit_mb, planners");
 }
 
 TEST(SweepConfig, UnknownKeyInPlannerEntry) {
   EXPECT_EQ(error_of(tiny_header() + "agents: [2]\nplanners:\n  - planner: pibt\n    lable: x\n"),
             "cfg.yaml:6: unknown key 'lable' in 'planners[0]'; accepted: planner, label, params, "
-            "budget, time_limit_s, threads");
+            "budget, time_limit_s, step_time_limit_ms, threads");
+}
+
+TEST(SweepConfig, StepTimeLimitIsASettingAndAnEntryOverride) {
+  const std::string planners =
+      "planners:\n  - planner: pibt\n  - planner: fhhf\n    step_time_limit_ms: 5\n";
+  const SweepConfig cfg =
+      parse_cfg(tiny_header() + "agents: [2]\nstep_time_limit_ms: 20\n" + planners);
+  ASSERT_TRUE(cfg.step_time_limit_ms.has_value());
+  EXPECT_EQ(*cfg.step_time_limit_ms, 20);
+  EXPECT_FALSE(cfg.planners[0].step_time_limit_ms.has_value());
+  EXPECT_EQ(*cfg.planners[1].step_time_limit_ms, 5);
+  const SweepPlan plan = expand_sweep(cfg, fresh_dir("sweep-step-limit"));
+  for (const auto& run : plan.runs)
+    EXPECT_EQ(*run.spec.step_time_limit_ms, run.spec.planner == "fhhf" ? 5 : 20);
+  EXPECT_EQ(error_of(tiny_header() + "agents: [2]\nstep_time_limit_ms: 0\n" + planners),
+            "cfg.yaml:4: 'step_time_limit_ms' expects a positive number, got '0'");
 }
 
 TEST(SweepConfig, WrongTypes) {

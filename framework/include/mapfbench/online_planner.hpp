@@ -14,7 +14,9 @@ class OnlinePlanner : public Planner {
 
   // Preprocessing for a new instance (inside the TNBE clock). After it, current() = starts.
   virtual void reset(const Instance& instance) = 0;
-  // Plans and commits the next joint action; returns the new current configuration.
+  // Plans and commits the next joint action; returns the new current configuration. With a
+  // per-step time limit, budget.deadline() includes the end of this step: a planner that would
+  // overrun it should return a cheap valid step instead (the harness counts overruns).
   virtual const Config& step(const Budget& budget) = 0;
   virtual const Config& current() const = 0;
   // Every agent at its goal.

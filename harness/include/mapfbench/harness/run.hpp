@@ -34,6 +34,9 @@ struct RunSpec {
   // until this many seconds after the clock started, but its first solution is never cut short
   // by it, only by time_limit_s.
   std::optional<double> refine_budget_s;
+  // Online planners: the wall time one step may take (ms). Steps over it are counted in the
+  // record as step_overruns; the planner sees the step's end in its budget.
+  std::optional<double> step_time_limit_ms;
   std::optional<std::string> matched_run_id;  // set when refine_budget_s came from another run
   std::string budget_match;                   // the matched label ("" when none), for run_id
 };

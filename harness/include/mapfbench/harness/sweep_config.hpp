@@ -55,8 +55,9 @@ struct SweepPlannerEntry {
   std::vector<SweepParam> params;
   std::string budget_match;  // label of the runs whose total_ms becomes this entry's limit
   double budget_scale = 1.0;
-  std::optional<double> time_limit_s;  // overrides the sweep's
-  std::optional<int> threads;          // overrides the sweep's
+  std::optional<double> time_limit_s;        // overrides the sweep's
+  std::optional<double> step_time_limit_ms;  // overrides the sweep's
+  std::optional<int> threads;                // overrides the sweep's
   std::string where;
   int index = 0;  // position in `planners`
 };
@@ -69,6 +70,7 @@ struct SweepConfig {
   std::vector<int> horizons;  // empty: planners keep their default horizon
   std::vector<uint64_t> seeds;
   double time_limit_s = 60.0;
+  std::optional<double> step_time_limit_ms;  // online planners' per-step limit; none by default
   int threads = 1;
   std::string isolation = "none";  // none | process
   int memory_limit_mb = 0;         // process isolation only; 0 = unlimited
