@@ -80,6 +80,9 @@ foreach(dir ${MAPFBENCH_COMPONENT_DIRS})
     endif()
     mapfbench_component_dir(mapfbench_${name} ${rel} mapfbench_framework)
     mapfbench_check_component_includes(${rel})
+    if(TARGET mapfbench_${name})
+      list(APPEND MAPFBENCH_PLANNER_COMPONENTS mapfbench_${name})  # installed (cmake/)
+    endif()
   endif()
 endforeach()
 mapfbench_component_dir(mapfbench_apps_lib apps/commands "mapfbench_harness;CLI11::CLI11")
@@ -90,6 +93,8 @@ target_link_libraries(mapfbench PRIVATE mapfbench_all_components mapfbench_harne
 set_target_properties(mapfbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # `mapfbench --version` prints the project() version above with the git revision and build type.
 target_compile_definitions(mapfbench PRIVATE MAPFBENCH_VERSION="${PROJECT_VERSION}")
+
+include(cmake/MapfbenchInstall.cmake)
 
 if(MAPFBENCH_BUILD_TESTS)
   enable_testing()

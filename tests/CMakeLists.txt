@@ -3,6 +3,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE MAPFBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# tests/consumer/ is a project of its own, built against an installed mapfbench (below).
+list(FILTER MAPFBENCH_TEST_SOURCES EXCLUDE REGEX "/tests/consumer/")
 add_executable(mapfbench_tests ${MAPFBENCH_TEST_SOURCES})
 target_link_libraries(mapfbench_tests PRIVATE mapfbench_all_components mapfbench_harness GTest::gtest
                                               GTest::gtest_main mapfbench_options)
@@ -32,3 +34,9 @@ foreach(script ${MAPFBENCH_SCRIPT_TESTS})
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(script_${name} PROPERTIES ENVIRONMENT "MAPFBENCH_PYTHON=${Python3_EXECUTABLE}")
 endforeach()
+
+# An installed mapfbench used by another project: install into a temporary prefix, build
+# tests/consumer against it alone, run its planner and the built-in ones.
+add_test(NAME install_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
