@@ -40,3 +40,9 @@ endforeach()
 add_test(NAME install_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${CMAKE_BINARY_DIR}
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# scripts/slurm-sweep.sh on a real one-node Slurm (scripts/slurm-local.sh); skipped (exit 77)
+# only where Slurm cannot be installed. Serial: the cluster's node is this machine's CPUs.
+add_test(NAME slurm_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:mapfbench>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900)
