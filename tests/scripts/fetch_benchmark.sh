@@ -91,6 +91,39 @@ run 0 "$fetch" --base-url "file://$site" --dest "$d" --checksums "$sums" --confi
 [[ "$(cd "$d" && find . -type f | sort | tr '\n' ' ')" == "./maps/fake-a.map ./scen-even/fake-a-even-1.scen ./scen/fake-a-random-1.scen ./scen/fake-a-random-2.scen " ]] ||
   fail "--config installed: $(cd "$d" && find . -type f | sort | tr '\n' ' ')"
 
+# --- maps and scenarios without a pinned checksum -------------------------------------------------
+# fake-c is in the site's zips but not in the list; fake-a gains a third random scenario that
+# only --unpinned installs.
+"$bin" generate map random --width 7 --height 7 --obstacles 0.1 --seed 3 --output "$src/fake-c.map" >/dev/null
+for k in 1 2 3; do
+  "$bin" generate scen --map "$src/fake-c.map" --agents 4 --seed $k --output "$src/fake-c-random-$k.scen" >/dev/null
+done
+"$bin" generate scen --map "$src/fake-a.map" --agents 5 --seed 3 --output "$src/fake-a-random-3.scen" >/dev/null
+site2="$tmp/site2"
+mkdir -p "$site2"
+make_zip "$site2/mapf-map.zip" "" "$src"/*.map
+make_zip "$site2/mapf-scen-random.zip" scen-random "$src"/*-random-*.scen
+d="$tmp/d8"
+run 0 "$fetch" --base-url "file://$site2" --dest "$d" --checksums "$sums" --maps fake-c,fake-a
+[[ "$(head -1 "$tmp/err")" == "fetch-benchmark: warning: no checksum is pinned for map 'fake-c' (not one of the 33 maps MovingAI lists); its files are installed unverified" ]] ||
+  fail "no unpinned warning: $(cat "$tmp/err")"
+[[ "$(tail -1 "$tmp/out")" == "fetch-benchmark: 3 files verified in $d (3 installed, 0 already present); 4 installed unverified (no pinned checksum)" ]] ||
+  fail "unexpected summary: $(tail -1 "$tmp/out")"
+cmp "$d/maps/fake-c.map" "$src/fake-c.map"
+cmp "$d/scen/fake-c-random-3.scen" "$src/fake-c-random-3.scen"
+[[ ! -e "$d/scen/fake-a-random-3.scen" ]] || fail "an unpinned scenario of a pinned map was installed without --unpinned"
+run 0 "$fetch" --base-url "file://$site2" --dest "$d" --checksums "$sums" --maps fake-a --unpinned
+[[ "$(tail -1 "$tmp/out")" == "fetch-benchmark: 3 files verified in $d (0 installed, 3 already present); 1 installed unverified (no pinned checksum)" ]] ||
+  fail "unexpected --unpinned summary: $(tail -1 "$tmp/out")"
+cmp "$d/scen/fake-a-random-3.scen" "$src/fake-a-random-3.scen"
+# Present unpinned files are not fetched again once the map's scenario set is complete (MovingAI
+# ships 25 per kind; the fake ones only 3, so fake up the rest).
+for k in $(seq 4 25); do cp "$src/fake-c-random-1.scen" "$d/scen/fake-c-random-$k.scen"; done
+run 0 "$fetch" --base-url "file://$tmp/nowhere" --dest "$d" --checksums "$sums" --maps fake-c
+[[ "$(tail -1 "$tmp/out")" == "fetch-benchmark: all 26 files present in $d (0 verified, 26 unverified: no pinned checksum)" ]] ||
+  fail "unexpected: $(cat "$tmp/out")"
+rm -f "$src"/fake-c* "$src/fake-a-random-3.scen"
+
 # --- over HTTP, from a server bound to 127.0.0.1 only ---------------------------------------------
 "$py" - "$site" "$tmp/port" <<'PY' &
 import functools, http.server, sys
@@ -136,8 +169,13 @@ grep -qx "fetch-benchmark: cannot download file://$bad/mapf-scen-random.zip" "$t
   fail "missing archive not reported: $(cat "$tmp/err")"
 run 2 "$fetch" --scen sometimes --checksums "$sums"
 [[ "$(cat "$tmp/err")" == "fetch-benchmark: --scen must be random, even, all or none" ]] || fail "$(cat "$tmp/err")"
-run 2 "$fetch" --maps fake-c --checksums "$sums" --dest "$tmp/d7"
-[[ "$(cat "$tmp/err")" == "fetch-benchmark: unknown map 'fake-c' (known: fake-a fake-b)" ]] || fail "$(cat "$tmp/err")"
+# A map with no pinned checksum is fetched with a warning; when the site has none, that fails.
+run 1 "$fetch" --base-url "file://$bad" --maps fake-c --checksums "$sums" --dest "$tmp/d7" --scen none
+[[ "$(head -1 "$tmp/err")" == "fetch-benchmark: warning: no checksum is pinned for map 'fake-c' (not one of the 33 maps MovingAI lists); its files are installed unverified" ]] ||
+  fail "$(cat "$tmp/err")"
+grep -qx "fetch-benchmark: mapf-map.zip has no fake-c.map" "$tmp/err" || fail "$(cat "$tmp/err")"
+run 2 "$fetch" --maps '../etc' --checksums "$sums" --dest "$tmp/d7"
+[[ "$(cat "$tmp/err")" == "fetch-benchmark: bad map name '../etc'" ]] || fail "$(cat "$tmp/err")"
 run 2 "$fetch" --frobnicate
 run 0 "$fetch" --help
 
@@ -150,7 +188,7 @@ if [[ -f "$bench/maps/random-32-32-10.map" ]]; then
   make_zip "$real/mapf-scen-random.zip" scen-random "$bench"/scen/*.scen
   make_zip "$real/mapf-scen-even.zip" scen-even "$bench"/scen-even/*.scen
   run 0 "$fetch" --base-url "file://$real" --dest "$tmp/realdest" --scen all
-  [[ "$(tail -1 "$tmp/out")" == "fetch-benchmark: 306 files verified in $tmp/realdest (306 installed, 0 already present)" ]] ||
+  [[ "$(tail -1 "$tmp/out")" == "fetch-benchmark: 450 files verified in $tmp/realdest (450 installed, 0 already present)" ]] ||
     fail "real benchmark: $(tail -1 "$tmp/out")"
 else
   echo "fetch_benchmark.sh: no benchmark at $bench; skipping the check of data/mapf-bench.sha256"
