@@ -25,6 +25,7 @@ const std::map<std::string, size_t> kRuns = {
     {"ablations/ablation-grouper.yaml", 180},
     {"ablations/ablation-resolver.yaml", 120},
     {"ablations/ablation-congestion.yaml", 120},
+    {"suite/movingai-all.yaml", 3600},
 };
 
 bool registered(const std::string& name) { return Registry<Planner>::instance().contains(name); }
