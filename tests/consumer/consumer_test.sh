@@ -25,8 +25,11 @@ objects="$(find "$prefix/lib/mapfbench/objects" -name '*.o' | wc -l)"
 "$prefix/bin/mapfbench" list >"$tmp/list.txt" || fail "the installed mapfbench does not run"
 grep -q '^  pibt ' "$tmp/list.txt" || fail "the installed mapfbench does not list pibt"
 
-# Only the prefix: no package registry, no source tree on any path.
-common=(-DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_BUILD_TYPE=Release)
+# Only the prefix: no package registry, no source tree on any path. The build type is the
+# installed one's (a sanitizer build installs RelWithDebInfo objects).
+build_type="$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$build/CMakeCache.txt")"
+common=(-DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+        -DCMAKE_BUILD_TYPE="${build_type:-Release}")
 cmake -S "$src/tests/consumer" -B "$tmp/consumer" "${common[@]}" >"$tmp/configure.log" ||
   { cat "$tmp/configure.log"; fail "configuring the consumer against the prefix failed"; }
 if grep -rq -- "$src" "$tmp/consumer/CMakeFiles/consumer.dir/flags.make" "$tmp/consumer/CMakeFiles/consumer.dir/link.txt"; then
