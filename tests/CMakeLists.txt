@@ -45,4 +45,5 @@ add_test(NAME install_consumer
 add_test(NAME slurm_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:mapfbench>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900)
+set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900
+                     ENVIRONMENT "MAPFBENCH_PYTHON=${Python3_EXECUTABLE}")

@@ -10,7 +10,7 @@
 set -euo pipefail
 bin="$(cd "$(dirname "${1:?usage: $0 PATH/TO/mapfbench}")" && pwd)/$(basename "$1")"
 src="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-python="${PYTHON:-python3}"
+python="${MAPFBENCH_PYTHON:-python3}"  # ctest passes the interpreter CMake found
 tmp="$(mktemp -d)"
 export MAPFBENCH_SLURM_DIR="$tmp/cluster"
 local_sh="$src/scripts/slurm-local.sh"
