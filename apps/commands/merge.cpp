@@ -85,7 +85,7 @@ const bool kRegistered = register_command(
       sub.add_option("--shards", o->shards,
                      "the sweep's shard count N: every folder must be a shard of N, and "
                      "missing runs are counted per shard (default: from the folders)")
-          ->check(CLI::PositiveNumber);
+          ->transform(within<int>(at_least(1)));
       sub.add_flag("--check", o->check,
                    "write nothing: report missing runs per shard on stderr, print the "
                    "incomplete shards' indices on stdout; exit 1 if any");
