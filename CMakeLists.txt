@@ -53,6 +53,14 @@ target_link_libraries(mapfbench_framework
   PUBLIC fmt::fmt yaml-cpp TBB::tbb nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE mapfbench_options)
 
+# The kernels: algorithms several planners share (the PIBT step and priorities, space-time A*,
+# reservation tables). Built on the framework alone, like the planners that use them.
+file(GLOB MAPFBENCH_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/src/*.cpp)
+add_library(mapfbench_kernels STATIC ${MAPFBENCH_KERNEL_SOURCES})
+target_include_directories(mapfbench_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kernels/include)
+target_link_libraries(mapfbench_kernels PUBLIC mapfbench_framework PRIVATE mapfbench_options)
+mapfbench_check_component_includes(kernels)
+
 # The experiment harness (runs, sweeps, result files, generators): built on the framework, used by
 # apps/, tests and benchmarks; never by a planner (mapfbench_check_component_includes below).
 file(GLOB MAPFBENCH_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/src/*.cpp)
@@ -65,8 +73,8 @@ target_compile_definitions(mapfbench_harness PRIVATE
 add_dependencies(mapfbench_harness mapfbench_git_rev)
 
 # Components: every folder under baselines/ and planners/ (found by a glob, so a new planner in
-# a new folder needs no edit here) is an OBJECT library that links the framework only; its
-# static registrars always link.
+# a new folder needs no edit here) is an OBJECT library that links the framework and the kernels
+# only; its static registrars always link.
 file(GLOB MAPFBENCH_COMPONENT_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/baselines/* ${CMAKE_CURRENT_SOURCE_DIR}/planners/*)
 list(SORT MAPFBENCH_COMPONENT_DIRS)
@@ -77,7 +85,7 @@ foreach(dir ${MAPFBENCH_COMPONENT_DIRS})
     if(TARGET mapfbench_${name})
       message(FATAL_ERROR "two component folders are named '${name}'; rename one of them")
     endif()
-    mapfbench_component_dir(mapfbench_${name} ${rel} mapfbench_framework)
+    mapfbench_component_dir(mapfbench_${name} ${rel} mapfbench_kernels)
     mapfbench_check_component_includes(${rel})
   endif()
 endforeach()

@@ -179,7 +179,7 @@ void BM_FhhfResolve(benchmark::State& state, const char* name) {
   GroupList groups;
   const StageContext ctx = f->context();
   grouper->group(ctx, f->remaining, f->pairs, groups);
-  ReservationTable committed;
+  kernels::HorizonReservationTable committed;
   committed.reset(kHorizon, kAgents);
   for (int a : f->all)
     if (!f->conflicts.flagged[size_t(a)]) committed.add(a, f->paths.row(a));

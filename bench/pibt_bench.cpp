@@ -2,9 +2,9 @@
 // tables exist (issue 2's bar: well under 1 ms), without and with the swap operation.
 #include <numeric>
 
-#include "baselines/pibt/pibt_kernel.hpp"
 #include "bench/bench_instances.hpp"
 #include "mapfbench/distance_table.hpp"
+#include "mapfbench/kernels/pibt_kernel.hpp"
 
 namespace mapfbench::bench {
 namespace {
@@ -15,7 +15,7 @@ void BM_PibtStep(benchmark::State& state) {
   if (!inst) return state.SkipWithError("no benchmark data (set MAPF_BENCH_DIR)");
   DistanceTable dist(*inst->grid, inst->goals);
   dist.complete_all();
-  baselines::PibtKernel kernel(*inst->grid);
+  kernels::PibtKernel kernel(*inst->grid);
   if (state.range(1)) kernel.set_swap(inst->goals);
   std::vector<int> order(static_cast<size_t>(n));
   std::iota(order.begin(), order.end(), 0);
@@ -23,7 +23,7 @@ void BM_PibtStep(benchmark::State& state) {
   Config to(static_cast<size_t>(n));
   int t = 0;
   for (auto _ : state) {
-    std::fill(to.begin(), to.end(), baselines::PibtKernel::kUndecided);
+    std::fill(to.begin(), to.end(), kernels::PibtKernel::kUndecided);
     benchmark::DoNotOptimize(kernel.step(inst->starts, to, order, d, 1, t++));
   }
   state.counters["agents"] = n;

@@ -15,8 +15,9 @@ function(mapfbench_component_dir target dir libs)
   target_link_libraries(mapfbench_all_components INTERFACE ${target} $<TARGET_OBJECTS:${target}>)
 endfunction()
 
-# Planners and baselines build on the framework alone: the harness header folder is not on their
-# include path, and this check (re-run whenever a source changes) refuses a path around it.
+# Planners, baselines and kernels build on the framework (and the kernels) alone: the harness
+# header folder is not on their include path, and this check (re-run whenever a source changes)
+# refuses a path around it.
 function(mapfbench_check_component_includes dir)
   file(GLOB_RECURSE _files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.hpp)
@@ -24,8 +25,8 @@ function(mapfbench_check_component_includes dir)
     file(STRINGS ${f} _bad REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](.*/)?harness/")
     if(_bad)
       file(RELATIVE_PATH _rel ${CMAKE_CURRENT_SOURCE_DIR} ${f})
-      message(FATAL_ERROR "${_rel} includes the experiment harness (${_bad}); planners and "
-                          "baselines may use only framework/ (and kernels/)")
+      message(FATAL_ERROR "${_rel} includes the experiment harness (${_bad}); planners, "
+                          "baselines and kernels may use only framework/ and kernels/")
     endif()
   endforeach()
 endfunction()

@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "baselines/lacam/reservation_table.hpp"
 #include "mapfbench/grid.hpp"
+#include "mapfbench/solution.hpp"
 
 namespace mapfbench::baselines {
 

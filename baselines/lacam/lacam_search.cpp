@@ -2,7 +2,6 @@
 #include "baselines/lacam/lacam_search.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <numeric>
 
@@ -70,25 +69,20 @@ int LacamSearch::create(Config&& c, int parent) {
   h.config = std::move(c);
   h.parent = parent;
   h.h = heuristic(h.config);
-  h.priority.resize(static_cast<size_t>(n_));
-  // PIBT-style priorities: +1 per step away from the goal, back to the fractional tie-breaker
-  // (initially the start distance, scaled below 1) on arrival.
-  const float scale = 1.0f / float(instance_->grid->num_passable() + 1);
-  for (int i = 0; i < n_; ++i) {
-    const int32_t d = dist_.get(i, h.config[size_t(i)]);
-    if (parent == -1) {
-      h.priority[size_t(i)] = float(d) * scale;
-    } else {
-      const float p = nodes_[size_t(parent)].priority[size_t(i)];
-      h.priority[size_t(i)] = d != 0 ? p + 1.0f : p - std::floor(p);
-    }
+  // PIBT's priority rule, each node one step on from its parent. The initial tie-breakers are
+  // the start distances scaled below 1 (as in the published LaCAM), so farther agents go first.
+  if (parent == -1) {
+    const float scale = 1.0f / float(instance_->grid->num_passable() + 1);
+    h.priority.resize(n_);
+    for (int i = 0; i < n_; ++i)
+      h.priority.set(i, float(dist_.get(i, h.config[size_t(i)])) * scale);
+  } else {
+    h.priority = nodes_[size_t(parent)].priority;
+    for (int i = 0; i < n_; ++i) h.priority.advance(i, dist_.get(i, h.config[size_t(i)]) == 0);
   }
   h.order.resize(static_cast<size_t>(n_));
   std::iota(h.order.begin(), h.order.end(), 0);
-  std::sort(h.order.begin(), h.order.end(), [&](int32_t a, int32_t b) {
-    const float pa = h.priority[size_t(a)], pb = h.priority[size_t(b)];
-    return pa != pb ? pa > pb : a < b;
-  });
+  h.priority.sort(h.order);  // ties by agent id
   h.ltree.push_back(0);
   if (parent != -1) {
     HNode& p = nodes_[size_t(parent)];
@@ -136,7 +130,7 @@ int LacamSearch::next_lnode(int hid) {
 bool LacamSearch::generate(int hid, int l, Config& out) {
   const HNode& h = nodes_[size_t(hid)];
   Config& first = candidates_[0];
-  std::fill(first.begin(), first.end(), PibtKernel::kUndecided);
+  std::fill(first.begin(), first.end(), kernels::PibtKernel::kUndecided);
   for (int k = l; lnodes_[size_t(k)].parent != -1; k = lnodes_[size_t(k)].parent)
     first[size_t(lnodes_[size_t(k)].who)] = lnodes_[size_t(k)].where;
   if (!kernels_[0].constraints_consistent(h.config, first)) return false;

@@ -19,8 +19,9 @@
 #include "baselines/lacam/lacam_options.hpp"
 #include "baselines/lacam/lns_refiner.hpp"
 #include "baselines/lacam/scatter.hpp"
-#include "baselines/pibt/pibt_kernel.hpp"
 #include "mapfbench/distance_table.hpp"
+#include "mapfbench/kernels/pibt_kernel.hpp"
+#include "mapfbench/kernels/pibt_priorities.hpp"
 #include "mapfbench/planner.hpp"
 
 namespace mapfbench::baselines {
@@ -46,7 +47,7 @@ class LacamSearch {
     Config config;
     int parent = -1;
     int64_t g = 0, h = 0, f = 0;
-    std::vector<float> priority;
+    kernels::BasicPibtPriorities<float> priority;
     std::vector<int32_t> order;      // agents by decreasing priority
     std::vector<int32_t> neighbors;  // known successors (LaCAM* rewiring)
     std::vector<int32_t> ltree;      // low-level queue of LNode ids; [lhead, size) open
@@ -78,7 +79,7 @@ class LacamSearch {
   int n_;
   std::shared_ptr<DistanceTable> dist_ptr_;
   DistanceTable& dist_;
-  std::vector<PibtKernel> kernels_;  // one per parallel PIBT run
+  std::vector<kernels::PibtKernel> kernels_;  // one per parallel PIBT run
   std::vector<Config> candidates_;
   std::vector<LnsRefiner> refiners_;
   std::unique_ptr<Scatter> scatter_;

@@ -28,7 +28,8 @@ Solution LnsRefiner::to_solution(const std::vector<Path>& paths) {
   for (const Path& p : paths) T = std::max(T, p.size() - 1);
   Solution sol(T + 1, Config(paths.size()));
   for (size_t i = 0; i < paths.size(); ++i)
-    for (size_t t = 0; t <= T; ++t) sol[t][i] = ReservationTable::position(paths[i], int(t));
+    for (size_t t = 0; t <= T; ++t)
+      sol[t][i] = kernels::PathReservationTable::position(paths[i], int(t));
   return sol;
 }
 
@@ -40,7 +41,7 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
   Outcome out;
   out.paths = input;
   std::vector<Path>& paths = out.paths;
-  ReservationTable table(*inst.grid, paths);
+  kernels::PathReservationTable table(*inst.grid, paths);
   for (int i = 0; i < n; ++i) table.add(i);
 
   SplitMix64 rng(seed);
@@ -74,8 +75,9 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
       const int32_t lb_i = dist_->get(i, inst.starts[size_t(i)]);
       remaining_lb -= lb_i;
       const int64_t bound = old_cost - new_cost - remaining_lb;
-      if (!astar_.plan(i, inst.starts[size_t(i)], inst.goals[size_t(i)], *dist_, table,
-                       int(std::min<int64_t>(bound, 1 << 30)), fresh[size_t(s)], budget)) {
+      auto d = [&](int32_t c) { return dist_->get(i, c); };
+      if (!astar_.plan_to_goal(*inst.grid, inst.starts[size_t(i)], inst.goals[size_t(i)], d, table,
+                               int(std::min<int64_t>(bound, 1 << 30)), budget, fresh[size_t(s)])) {
         ok = false;
         break;
       }

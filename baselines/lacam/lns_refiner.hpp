@@ -1,25 +1,24 @@
 // Iterative refinement of a complete solution by large-neighbourhood search, the refiner of
 // Okumura, "Engineering LaCAM*: Towards Real-Time, Large-Scale, and Near-Optimal Multi-Agent
 // Pathfinding", AAMAS-24: take a random subset of agents, re-plan them one by one with
-// space-time A* around everybody else's paths, keep the new paths unless they cost more.
+// space-time A* (kernels::SpaceTimeAstar::plan_to_goal) around everybody else's paths, keep the
+// new paths unless they cost more.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
-#include "baselines/lacam/reservation_table.hpp"
-#include "baselines/lacam/space_time_astar.hpp"
 #include "mapfbench/budget.hpp"
 #include "mapfbench/distance_table.hpp"
 #include "mapfbench/instance.hpp"
+#include "mapfbench/kernels/space_time_astar.hpp"
 #include "mapfbench/solution.hpp"
 
 namespace mapfbench::baselines {
 
 class LnsRefiner {
  public:
-  LnsRefiner(const Instance& instance, DistanceTable& dist)
-      : instance_(&instance), dist_(&dist), astar_(*instance.grid) {}
+  LnsRefiner(const Instance& instance, DistanceTable& dist) : instance_(&instance), dist_(&dist) {}
 
   struct Outcome {
     std::vector<Path> paths;  // the refined paths (== the input when nothing was kept)
@@ -41,7 +40,7 @@ class LnsRefiner {
  private:
   const Instance* instance_;
   DistanceTable* dist_;
-  SpaceTimeAstar astar_;
+  kernels::SpaceTimeAstar astar_;
 };
 
 }  // namespace mapfbench::baselines

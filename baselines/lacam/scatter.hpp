@@ -10,15 +10,15 @@
 #include <utility>
 #include <vector>
 
-#include "baselines/lacam/reservation_table.hpp"
-#include "baselines/pibt/pibt_preferences.hpp"
 #include "mapfbench/budget.hpp"
 #include "mapfbench/distance_table.hpp"
 #include "mapfbench/instance.hpp"
+#include "mapfbench/kernels/pibt_preferences.hpp"
+#include "mapfbench/solution.hpp"
 
 namespace mapfbench::baselines {
 
-class Scatter final : public PibtPreferences {
+class Scatter final : public kernels::PibtPreferences {
  public:
   // `dist` must hold complete tables (only read).
   Scatter(const Instance& instance, DistanceTable& dist, int margin, uint64_t seed);

@@ -1,11 +1,12 @@
 // The `pibt` baseline: PIBT (Okumura et al., AIJ 2022) run step by step until every agent is at
-// its goal or the step limit. Priorities grow by one per step away from the goal and drop back
-// to their fractional tie-breaker on arrival, so agents that waited longest win conflicts.
+// its goal or the step limit. Each step is one call of the shared PIBT kernel with agents ordered
+// by PIBT's priorities (kernels::PibtPriorities).
 #include <algorithm>
 #include <numeric>
 
-#include "baselines/pibt/pibt_kernel.hpp"
 #include "mapfbench/distance_table.hpp"
+#include "mapfbench/kernels/pibt_kernel.hpp"
+#include "mapfbench/kernels/pibt_priorities.hpp"
 #include "mapfbench/planner.hpp"
 
 namespace mapfbench::baselines {
@@ -29,14 +30,12 @@ class PibtPlanner final : public Planner {
     PlanResult result;
     const int n = instance.num_agents();
     DistanceTable dist(*instance.grid, instance.goals);
-    PibtKernel kernel(*instance.grid);
+    kernels::PibtKernel kernel(*instance.grid);
     if (swap_) kernel.set_swap(instance.goals);
     auto d = [&](int i, int32_t c) { return dist.get(i, c); };
 
-    // Initial priority: a hashed fraction in [0, 1), the tie-breaker that persists.
-    std::vector<double> priority(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i)
-      priority[size_t(i)] = hash_to_unit(counter_hash(seed_, uint64_t(i), 0, RngPurpose::priority));
+    kernels::PibtPriorities priorities;
+    priorities.reset(n, seed_);
     std::vector<int> order(static_cast<size_t>(n));
     std::iota(order.begin(), order.end(), 0);
 
@@ -61,16 +60,9 @@ class PibtPlanner final : public Planner {
         result.message = "time limit reached after " + std::to_string(t) + " steps";
         break;
       }
-      for (int i = 0; i < n; ++i) {
-        double& p = priority[size_t(i)];
-        if (cur[size_t(i)] == instance.goals[size_t(i)])
-          p -= std::floor(p);
-        else
-          p += 1.0;
-      }
-      std::stable_sort(order.begin(), order.end(),
-                       [&](int a, int b) { return priority[size_t(a)] > priority[size_t(b)]; });
-      std::fill(to.begin(), to.end(), PibtKernel::kUndecided);
+      priorities.advance(cur, instance.goals);
+      priorities.sort(order);  // ties keep the last step's order
+      std::fill(to.begin(), to.end(), kernels::PibtKernel::kUndecided);
       kernel.step(cur, to, order, d, seed_, t);
       sol.push_back(to);
     }

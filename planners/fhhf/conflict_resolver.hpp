@@ -3,8 +3,8 @@
 
 #include <span>
 
+#include "mapfbench/kernels/horizon_reservation_table.hpp"
 #include "planners/fhhf/path_table.hpp"
-#include "planners/fhhf/reservation_table.hpp"
 #include "planners/fhhf/stage_context.hpp"
 
 namespace mapfbench::fhhf {
@@ -16,7 +16,7 @@ class ConflictResolver {
   // On success writes rows of `group` in `paths`, mutually conflict-free and respecting
   // `committed`. Called concurrently for disjoint groups (writes only its members' rows).
   virtual bool resolve(const StageContext& ctx, std::span<const int> group,
-                       const ReservationTable& committed, PathTable& paths) = 0;
+                       const kernels::HorizonReservationTable& committed, PathTable& paths) = 0;
 };
 
 }  // namespace mapfbench::fhhf

@@ -11,12 +11,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <numeric>
 
 #include "mapfbench/parallel.hpp"
 #include "mapfbench/registry.hpp"
-#include "mapfbench/rng.hpp"
 
 namespace mapfbench::fhhf {
 namespace {
@@ -87,9 +85,7 @@ void FhhfPlanner::reset(const Instance& instance) {
   dist_.emplace(*grid_, goals_);
   kernel_.emplace(*grid_);
   checker_.emplace(*grid_);
-  priority_.resize(size_t(n));
-  for (int i = 0; i < n; ++i)
-    priority_[size_t(i)] = hash_to_unit(counter_hash(seed_, uint64_t(i), 0, RngPurpose::priority));
+  priorities_.reset(n, seed_);
   paths_.resize(n, horizon_);
   committed_table_.reset(horizon_, size_t(n));
   committed_.assign(size_t(n), 0);
@@ -108,22 +104,11 @@ StageContext FhhfPlanner::context() {
   ctx.goals = goals_;
   ctx.current = current_;
   ctx.dist = &*dist_;
-  ctx.priority = priority_;
+  ctx.priority = priorities_.values();
   ctx.horizon = horizon_;
   ctx.t = t_;
   ctx.seed = seed_;
   return ctx;
-}
-
-void FhhfPlanner::update_priorities() {
-  // PIBT's rule: grow by one per step away from the goal, drop to the hashed fraction on it.
-  for (size_t i = 0; i < priority_.size(); ++i) {
-    double& p = priority_[i];
-    if (current_[i] == goals_[i])
-      p -= std::floor(p);
-    else
-      p += 1.0;
-  }
 }
 
 void FhhfPlanner::commit(int agent) {
@@ -140,7 +125,7 @@ void FhhfPlanner::rebuild_committed() {
 const Config& FhhfPlanner::step(const Budget& /*budget*/) {
   std::array<double, kNumStages> ms{};
   auto t0 = Clock::now();
-  update_priorities();
+  priorities_.advance(current_, goals_);
   const StageContext ctx = context();
   const int n = int(current_.size());
 
@@ -325,9 +310,8 @@ bool FhhfPlanner::merge_first_step() {
 void FhhfPlanner::fallback_step() {
   // One-step PIBT over all agents without constraints always yields a valid step.
   ++totals_.fallbacks;
-  std::stable_sort(order_.begin(), order_.end(),
-                   [&](int a, int b) { return priority_[size_t(a)] > priority_[size_t(b)]; });
-  std::fill(next_.begin(), next_.end(), baselines::PibtKernel::kUndecided);
+  priorities_.sort(order_);
+  std::fill(next_.begin(), next_.end(), kernels::PibtKernel::kUndecided);
   auto d = [&](int i, int32_t c) { return dist_->get(i, c); };
   kernel_->step(current_, next_, order_, d, seed_, t_);
 }

@@ -10,7 +10,9 @@
 #include <optional>
 #include <vector>
 
-#include "baselines/pibt/pibt_kernel.hpp"
+#include "mapfbench/kernels/horizon_reservation_table.hpp"
+#include "mapfbench/kernels/pibt_kernel.hpp"
+#include "mapfbench/kernels/pibt_priorities.hpp"
 #include "mapfbench/online_planner.hpp"
 #include "mapfbench/validator.hpp"
 #include "planners/fhhf/conflict_detector.hpp"
@@ -40,7 +42,6 @@ class FhhfPlanner final : public OnlinePlanner {
   enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kMerge, kNumStages };
 
   StageContext context();
-  void update_priorities();
   void commit(int agent);
   void rebuild_committed();
   bool progresses(const StageContext& ctx, int agent, std::span<const int32_t> path) const;
@@ -70,13 +71,13 @@ class FhhfPlanner final : public OnlinePlanner {
   Config next_;
   int t_ = 0;
   std::optional<DistanceOracle> dist_;
-  std::optional<baselines::PibtKernel> kernel_;  // the fallback's
+  std::optional<kernels::PibtKernel> kernel_;  // the fallback's
   std::optional<TransitionChecker> checker_;
-  std::vector<double> priority_;
+  kernels::PibtPriorities priorities_;
 
   // Per-step buffers, reused.
   PathTable paths_;
-  ReservationTable committed_table_;
+  kernels::HorizonReservationTable committed_table_;
   std::vector<uint8_t> committed_;
   ConflictSet conflicts_;
   std::vector<std::pair<int, int>> pairs_;

@@ -1,15 +1,15 @@
 // The paper's conflict resolver (FHHF stage 4): PIBT (Okumura et al., AIJ 2022) adapted to a
 // group and a horizon: H successive one-step PIBT calls over the group members only, with the
 // committed agents as space-time obstacles (PibtKernel's `allowed` hook), and PIBT's priority
-// rule (grow while away from the goal, drop on arrival) applied inside the horizon.
+// rule (kernels::PibtPriorities) applied inside the horizon.
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
-#include <cmath>
 #include <optional>
 #include <vector>
 
-#include "baselines/pibt/pibt_kernel.hpp"
+#include "mapfbench/kernels/pibt_kernel.hpp"
+#include "mapfbench/kernels/pibt_priorities.hpp"
 #include "mapfbench/registry.hpp"
 #include "mapfbench/rng.hpp"
 #include "planners/fhhf/conflict_resolver.hpp"
@@ -32,7 +32,7 @@ class PibtResolver final : public ConflictResolver {
   }
 
   bool resolve(const StageContext& ctx, std::span<const int> group,
-               const ReservationTable& committed, PathTable& paths) override {
+               const kernels::HorizonReservationTable& committed, PathTable& paths) override {
     Scratch& s = scratch_.local();
     if (!s.kernel) s.kernel.emplace(*ctx.grid);
     const int m = int(group.size());
@@ -61,17 +61,17 @@ class PibtResolver final : public ConflictResolver {
 
  private:
   struct Obstacles {
-    const ReservationTable* table;
+    const kernels::HorizonReservationTable* table;
     int k;  // arrival offset of this kernel step
     bool allowed(int /*agent*/, int32_t from, int32_t to) const {
       return table->move_allowed(from, to, k);
     }
   };
   struct Scratch {
-    std::optional<baselines::PibtKernel> kernel;
+    std::optional<kernels::PibtKernel> kernel;
     std::vector<int32_t> plan, best;  // member-major, H + 1 cells each
     Config from, to;
-    std::vector<double> prio;
+    kernels::PibtPriorities prio;  // by member index
     std::vector<int> order;
   };
   // One PIBT rollout of `steps` >= H steps, the first H into s.plan; returns the members'
@@ -80,40 +80,36 @@ class PibtResolver final : public ConflictResolver {
   // planner's priorities, attempt 1 reverses them, later ones draw hashed orders: a dead end
   // entered by the higher-priority agent (PIBT's known livelock) is left by trying the other order.
   int64_t plan_once(const StageContext& ctx, std::span<const int> group,
-                    const ReservationTable& committed, int attempt, int steps, Scratch& s) const {
+                    const kernels::HorizonReservationTable& committed, int attempt, int steps,
+                    Scratch& s) const {
     const int m = int(group.size());
     const size_t width = size_t(ctx.horizon + 1);
     s.from.resize(size_t(m));
     s.to.resize(size_t(m));
-    s.prio.resize(size_t(m));
+    s.prio.resize(m);
     s.order.resize(size_t(m));
     for (int i = 0; i < m; ++i) {
       const int a = group[size_t(i)];
       s.from[size_t(i)] = ctx.current[size_t(a)];
       const double p = ctx.priority[size_t(a)];
-      s.prio[size_t(i)] = attempt == 0 ? p
-                          : attempt == 1
-                              ? -p
-                              : hash_to_unit(counter_hash(ctx.seed, uint64_t(a), uint64_t(ctx.t),
-                                                          RngPurpose::priority, uint64_t(attempt)));
+      s.prio.set(i, attempt == 0 ? p
+                    : attempt == 1
+                        ? -p
+                        : hash_to_unit(counter_hash(ctx.seed, uint64_t(a), uint64_t(ctx.t),
+                                                    RngPurpose::priority, uint64_t(attempt))));
       s.plan[size_t(i) * width] = s.from[size_t(i)];
     }
     auto dist = [&](int i, int32_t c) { return ctx.dist->get(group[size_t(i)], c); };
     for (int k = 0; k < steps; ++k) {
       for (int i = 0; i < m; ++i) s.order[size_t(i)] = i;
-      std::stable_sort(s.order.begin(), s.order.end(),
-                       [&](int x, int y) { return s.prio[size_t(x)] > s.prio[size_t(y)]; });
-      std::fill(s.to.begin(), s.to.end(), baselines::PibtKernel::kUndecided);
+      s.prio.sort(s.order);
+      std::fill(s.to.begin(), s.to.end(), kernels::PibtKernel::kUndecided);
       const Obstacles obstacles{&committed, k + 1};
       if (!s.kernel->step(s.from, s.to, s.order, dist, ctx.seed, ctx.t + k, obstacles)) return -1;
       for (int i = 0; i < m; ++i) {
         const int a = group[size_t(i)];
         if (k < ctx.horizon) s.plan[size_t(i) * width + size_t(k + 1)] = s.to[size_t(i)];
-        double& p = s.prio[size_t(i)];
-        if (s.to[size_t(i)] == ctx.goals[size_t(a)])
-          p -= std::floor(p);
-        else
-          p += 1.0;
+        s.prio.advance(i, s.to[size_t(i)] == ctx.goals[size_t(a)]);
       }
       std::swap(s.from, s.to);
     }

@@ -3,10 +3,10 @@
 // planner around the committed agents and the members planned before it.
 #include <tbb/enumerable_thread_specific.h>
 
-#include <algorithm>
 #include <memory>
 #include <vector>
 
+#include "mapfbench/kernels/pibt_priorities.hpp"
 #include "mapfbench/registry.hpp"
 #include "planners/fhhf/conflict_resolver.hpp"
 #include "planners/fhhf/individual_planner.hpp"
@@ -24,12 +24,10 @@ class PrioritizedResolver final : public ConflictResolver {
   }
 
   bool resolve(const StageContext& ctx, std::span<const int> group,
-               const ReservationTable& committed, PathTable& paths) override {
+               const kernels::HorizonReservationTable& committed, PathTable& paths) override {
     Scratch& s = scratch_.local();
     s.order.assign(group.begin(), group.end());
-    std::stable_sort(s.order.begin(), s.order.end(), [&](int x, int y) {
-      return ctx.priority[size_t(x)] > ctx.priority[size_t(y)];
-    });
+    kernels::sort_by_priority(s.order, ctx.priority);
     s.planned.reset(ctx.horizon, group.size());
     const SpaceTimeObstacles obstacles(&committed, &s.planned);
     for (int a : s.order) {
@@ -42,7 +40,7 @@ class PrioritizedResolver final : public ConflictResolver {
  private:
   struct Scratch {
     std::vector<int> order;
-    ReservationTable planned;
+    kernels::HorizonReservationTable planned;
   };
   std::unique_ptr<IndividualPlanner> planner_;
   tbb::enumerable_thread_specific<Scratch> scratch_;

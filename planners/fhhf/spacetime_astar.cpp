@@ -1,16 +1,12 @@
-// An alternative individual planner for FHHF: A* in space-time (cell, offset) H steps deep
-// around the reservation table (as in Silver's windowed cooperative A*, AIIDE 2005). Cost: one
-// per step except waiting on the goal; the leaf at offset H adds its exact goal distance, which
-// is also the (consistent) heuristic.
+// An alternative individual planner for FHHF: the kernels' space-time A* in its window form, H
+// steps deep around the reservation table (as in Silver's windowed cooperative A*, AIIDE 2005).
+// Cost: one per step except waiting on the goal; the leaf at offset H adds its exact goal
+// distance, which is also the (consistent) heuristic.
 #include <tbb/enumerable_thread_specific.h>
 
-#include <algorithm>
-#include <vector>
-
+#include "mapfbench/kernels/space_time_astar.hpp"
 #include "mapfbench/registry.hpp"
-#include "mapfbench/rng.hpp"
 #include "planners/fhhf/individual_planner.hpp"
-#include "planners/fhhf/spacetime_hash.hpp"
 
 namespace mapfbench::fhhf {
 namespace {
@@ -25,53 +21,21 @@ class SpacetimeAstar final : public IndividualPlanner {
 
   bool plan(const StageContext& ctx, int agent, const SpaceTimeObstacles& obstacles,
             std::span<int32_t> path) override {
-    Scratch& s = scratch_.local();
-    const int H = ctx.horizon;
-    const int32_t goal = ctx.goals[size_t(agent)];
-    s.nodes.clear();
-    s.open.clear();
-    s.seen.reset(H, 256);
+    kernels::WindowQuery q;
+    q.agent = agent;
+    q.start = ctx.current[size_t(agent)];
+    q.goal = ctx.goals[size_t(agent)];
+    q.horizon = ctx.horizon;
+    q.t = ctx.t;
+    q.seed = ctx.seed;
+    q.max_expansions = max_expansions_;
     auto h = [&](int32_t c) { return ctx.dist->get(agent, c); };
-    auto push = [&](int32_t cell, int k, int32_t g, int32_t parent) {
-      const int32_t id = int32_t(s.nodes.size());
-      s.nodes.push_back({cell, k, g, parent});
-      const uint64_t tie = counter_hash(ctx.seed, uint64_t(agent), uint64_t(ctx.t + k),
-                                        RngPurpose::tie_break, uint64_t(cell));
-      s.open.push_back({g + h(cell), k, tie, id});
-      std::push_heap(s.open.begin(), s.open.end(), Later{});
-    };
-    const int32_t start = ctx.current[size_t(agent)];
-    push(start, 0, 0, -1);
-    int expansions = 0;
-    while (!s.open.empty() && expansions < max_expansions_) {
-      std::pop_heap(s.open.begin(), s.open.end(), Later{});
-      const Open o = s.open.back();
-      s.open.pop_back();
-      const Node n = s.nodes[size_t(o.node)];
-      if (s.seen.insert(n.cell, n.k, 0) != SpaceTimeHash::kNone) continue;  // closed on pop
-      if (n.k == H) {
-        int32_t id = o.node;
-        for (int k = H; k >= 0; --k) {
-          path[size_t(k)] = s.nodes[size_t(id)].cell;
-          id = s.nodes[size_t(id)].parent;
-        }
-        return true;
-      }
-      ++expansions;
-      auto try_move = [&](int32_t to) {
-        if (!obstacles.allowed(n.cell, to, n.k + 1)) return;
-        if (s.seen.get(to, n.k + 1) != SpaceTimeHash::kNone) return;
-        const int32_t step = (n.cell == goal && to == goal) ? 0 : 1;
-        push(to, n.k + 1, n.g + step, o.node);
-      };
-      for (int32_t c : ctx.grid->neighbors(n.cell)) try_move(c);
-      try_move(n.cell);
-    }
+    if (astar_.local().plan_window(*ctx.grid, q, h, obstacles, path)) return true;
     if (!obstacles.empty()) return false;
     // Only a node cap below H can get here; the contract says plain planning always succeeds.
-    int32_t c = start;
+    int32_t c = q.start;
     path[0] = c;
-    for (int k = 1; k <= H; ++k) {
+    for (int k = 1; k <= q.horizon; ++k) {
       int32_t best = c;
       for (int32_t n : ctx.grid->neighbors(c))
         if (h(n) < h(best)) best = n;
@@ -81,34 +45,8 @@ class SpacetimeAstar final : public IndividualPlanner {
   }
 
  private:
-  struct Node {
-    int32_t cell;
-    int k;
-    int32_t g;
-    int32_t parent;
-  };
-  struct Open {
-    int32_t f;
-    int k;
-    uint64_t tie;
-    int32_t node;
-  };
-  // Smallest f, then the deepest offset (commits to one of many equal paths), then the hash.
-  struct Later {
-    bool operator()(const Open& a, const Open& b) const {
-      if (a.f != b.f) return a.f > b.f;
-      if (a.k != b.k) return a.k < b.k;
-      return a.tie > b.tie;
-    }
-  };
-  struct Scratch {
-    std::vector<Node> nodes;
-    std::vector<Open> open;
-    SpaceTimeHash seen;
-  };
-
   int max_expansions_;
-  tbb::enumerable_thread_specific<Scratch> scratch_;
+  tbb::enumerable_thread_specific<kernels::SpaceTimeAstar> astar_;
 };
 
 }  // namespace

@@ -4,15 +4,15 @@
 
 #include <cstdint>
 
-#include "planners/fhhf/reservation_table.hpp"
+#include "mapfbench/kernels/horizon_reservation_table.hpp"
 
 namespace mapfbench::fhhf {
 
 class SpaceTimeObstacles {
  public:
   SpaceTimeObstacles() = default;
-  explicit SpaceTimeObstacles(const ReservationTable* first,
-                              const ReservationTable* second = nullptr)
+  explicit SpaceTimeObstacles(const kernels::HorizonReservationTable* first,
+                              const kernels::HorizonReservationTable* second = nullptr)
       : first_(first), second_(second) {}
 
   bool empty() const { return first_ == nullptr && second_ == nullptr; }
@@ -22,8 +22,8 @@ class SpaceTimeObstacles {
   }
 
  private:
-  const ReservationTable* first_ = nullptr;
-  const ReservationTable* second_ = nullptr;
+  const kernels::HorizonReservationTable* first_ = nullptr;
+  const kernels::HorizonReservationTable* second_ = nullptr;
 };
 
 }  // namespace mapfbench::fhhf

@@ -1,9 +1,9 @@
 // The paper's conflict detector (FHHF stage 2): every (cell, offset) of every path goes into one
 // open-addressing hash; a second occupant is a vertex conflict, and a move u -> v whose v-holder
 // at k - 1 holds u at k is a swap. Linear in agents x H, no per-step allocation.
+#include "mapfbench/kernels/space_time_hash.hpp"
 #include "mapfbench/registry.hpp"
 #include "planners/fhhf/conflict_detector.hpp"
-#include "planners/fhhf/spacetime_hash.hpp"
 
 namespace mapfbench::fhhf {
 namespace {
@@ -28,7 +28,7 @@ class SpatialHashDetector final : public ConflictDetector {
       const auto p = paths.row(a);
       for (int k = 0; k <= H; ++k) {
         const int32_t prev = hash_.insert(p[size_t(k)], k, a);
-        if (prev != SpaceTimeHash::kNone) conflict(prev, a);
+        if (prev != kernels::SpaceTimeHash::kNone) conflict(prev, a);
       }
     }
     for (int a : agents) {
@@ -37,13 +37,13 @@ class SpatialHashDetector final : public ConflictDetector {
         const int32_t u = p[size_t(k - 1)], v = p[size_t(k)];
         if (u == v) continue;
         const int32_t b = hash_.get(v, k - 1);
-        if (b != SpaceTimeHash::kNone && b != a && hash_.get(u, k) == b) conflict(a, b);
+        if (b != kernels::SpaceTimeHash::kNone && b != a && hash_.get(u, k) == b) conflict(a, b);
       }
     }
   }
 
  private:
-  SpaceTimeHash hash_;
+  kernels::SpaceTimeHash hash_;
 };
 
 }  // namespace

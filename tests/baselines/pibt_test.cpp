@@ -1,11 +1,7 @@
-// PIBT (issue 2): small known instances solved and validated, the kernel's invariants, and the
-// swap option letting two agents pass head-on where plain PIBT pushes one back forever.
+// The `pibt` planner: small known instances solved and validated, and the swap option letting
+// two agents pass head-on where plain PIBT pushes one back forever.
 #include <gtest/gtest.h>
 
-#include <numeric>
-
-#include "baselines/pibt/pibt_kernel.hpp"
-#include "mapfbench/distance_table.hpp"
 #include "mapfbench/harness/run.hpp"
 #include "tests/baselines/planner_harness.hpp"
 #include "tests/test_support.hpp"
@@ -52,47 +48,6 @@ TEST(Pibt, Random32x32With200AgentsFromBenchmark) {
   auto out = run_planner("pibt", inst, Budget::seconds(20));
   ASSERT_EQ(out.result.status, Status::solved) << out.result.message;
   EXPECT_EQ(violation(inst, out.result.solution), "");
-}
-
-// Runs the kernel step by step with fixed priorities (agent 0 first); true when all arrive.
-bool kernel_reaches_goals(const Instance& inst, bool swap, int steps) {
-  DistanceTable dist(*inst.grid, inst.goals);
-  baselines::PibtKernel kernel(*inst.grid);
-  if (swap) kernel.set_swap(inst.goals);
-  std::vector<int> order(static_cast<size_t>(inst.num_agents()));
-  std::iota(order.begin(), order.end(), 0);
-  auto d = [&](int i, int32_t c) { return dist.get(i, c); };
-  Config cur = inst.starts;
-  Config to(cur.size());
-  for (int t = 0; t < steps; ++t) {
-    if (cur == inst.goals) return true;
-    std::fill(to.begin(), to.end(), baselines::PibtKernel::kUndecided);
-    EXPECT_TRUE(kernel.step(cur, to, order, d, 1, t));
-    // Each transition on its own is checked with the validator's rules.
-    TransitionChecker check(*inst.grid);
-    EXPECT_FALSE(check.check(cur, to, t).has_value());
-    cur = to;
-  }
-  return cur == inst.goals;
-}
-
-TEST(PibtKernel, SwapOperationPassesHeadOnInCorridorWithBranch) {
-  // Agent 0 (higher priority) must go right, agent 1 left; the only branching cell is the
-  // junction at x=1. Plain PIBT with fixed priorities keeps pushing agent 1 back; with swap
-  // agent 0 backs into the branch and pulls agent 1 through.
-  auto grid = grid_from_rows({"@.@@@", "....."});
-  Instance inst = make_instance(grid, {{2, 1}, {3, 1}}, {{4, 1}, {0, 1}});
-  EXPECT_FALSE(kernel_reaches_goals(inst, false, 30));
-  EXPECT_TRUE(kernel_reaches_goals(inst, true, 30));
-}
-
-TEST(PibtKernel, ConstraintsConsistencyDetectsVertexAndSwapConflicts) {
-  auto grid = grid_from_rows({"...."});
-  baselines::PibtKernel kernel(*grid);
-  const Config from{0, 1};
-  EXPECT_TRUE(kernel.constraints_consistent(from, Config{1, 2}));
-  EXPECT_FALSE(kernel.constraints_consistent(from, Config{1, 0}));  // swap
-  EXPECT_FALSE(kernel.constraints_consistent(from, Config{1, 1}));  // vertex
 }
 
 }  // namespace

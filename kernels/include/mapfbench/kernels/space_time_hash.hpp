@@ -1,12 +1,14 @@
-// An open-addressing map (cell, k) -> agent over one horizon, for the reservation table and the
-// conflict detector. Flat arrays, linear probing, cleared by walking the slots it used, so a
-// timestep allocates nothing once the table has grown to the working size.
+// An open-addressing map (cell, k) -> agent for offsets k = 0..horizon: the storage of the horizon
+// reservation table, of FHHF's conflict detector and the closed set of the space-time A*. Flat
+// arrays, linear probing, cleared by walking the slots it used, so a timestep (or a search)
+// allocates nothing once the table has grown to the working size.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
-namespace mapfbench::fhhf {
+namespace mapfbench::kernels {
 
 class SpaceTimeHash {
  public:
@@ -90,4 +92,4 @@ class SpaceTimeHash {
   std::vector<uint32_t> used_;
 };
 
-}  // namespace mapfbench::fhhf
+}  // namespace mapfbench::kernels

@@ -19,12 +19,12 @@
 #include <span>
 #include <vector>
 
-#include "baselines/pibt/pibt_preferences.hpp"
 #include "mapfbench/grid.hpp"
 #include "mapfbench/instance.hpp"
+#include "mapfbench/kernels/pibt_preferences.hpp"
 #include "mapfbench/rng.hpp"
 
-namespace mapfbench::baselines {
+namespace mapfbench::kernels {
 
 // No space-time obstacles (the classic setting).
 struct NoObstacles {
@@ -256,4 +256,4 @@ class PibtKernel {
   std::vector<int32_t> touched_;
 };
 
-}  // namespace mapfbench::baselines
+}  // namespace mapfbench::kernels

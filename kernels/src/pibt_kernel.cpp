@@ -1,7 +1,7 @@
 // Consistency check of LaCAM-style constraints before a PIBT step.
-#include "baselines/pibt/pibt_kernel.hpp"
+#include "mapfbench/kernels/pibt_kernel.hpp"
 
-namespace mapfbench::baselines {
+namespace mapfbench::kernels {
 
 bool PibtKernel::constraints_consistent(const Config& from, const Config& to) {
   const int n = int(from.size());
@@ -30,4 +30,4 @@ bool PibtKernel::constraints_consistent(const Config& from, const Config& to) {
   return ok;
 }
 
-}  // namespace mapfbench::baselines
+}  // namespace mapfbench::kernels

@@ -1,11 +1,11 @@
-// Space-time reservations of fixed agent paths.
-#include "baselines/lacam/reservation_table.hpp"
+// Reserving and releasing complete agent paths.
+#include "mapfbench/kernels/path_reservation_table.hpp"
 
 #include <algorithm>
 
-namespace mapfbench::baselines {
+namespace mapfbench::kernels {
 
-void ReservationTable::add(int agent) {
+void PathReservationTable::add(int agent) {
   const Path& p = (*paths_)[size_t(agent)];
   const int T = int(p.size()) - 1;
   for (int t = 0; t < T; ++t) visits_[size_t(p[size_t(t)])].push_back({t, agent});
@@ -13,7 +13,7 @@ void ReservationTable::add(int agent) {
   park_agent_[size_t(p.back())] = agent;
 }
 
-void ReservationTable::remove(int agent) {
+void PathReservationTable::remove(int agent) {
   const Path& p = (*paths_)[size_t(agent)];
   const int T = int(p.size()) - 1;
   for (int t = 0; t < T; ++t) {
@@ -27,8 +27,8 @@ void ReservationTable::remove(int agent) {
   }
   if (park_agent_[size_t(p.back())] == agent) {
     park_time_[size_t(p.back())] = kNever;
-    park_agent_[size_t(p.back())] = -1;
+    park_agent_[size_t(p.back())] = kNoAgent;
   }
 }
 
-}  // namespace mapfbench::baselines
+}  // namespace mapfbench::kernels

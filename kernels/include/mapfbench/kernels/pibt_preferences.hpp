@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-namespace mapfbench::baselines {
+namespace mapfbench::kernels {
 
 class PibtPreferences {
  public:
@@ -14,4 +14,4 @@ class PibtPreferences {
   virtual int32_t preferred(int agent, int32_t cell) const = 0;
 };
 
-}  // namespace mapfbench::baselines
+}  // namespace mapfbench::kernels

@@ -1,45 +1,47 @@
-// Space-time reservations of fixed agent paths, for the LNS refiner's single-agent re-planning.
-// A path is the agent's cells at t = 0..T with T its arrival; after T the agent stays parked at
-// its goal forever, which the table records as one park time per cell instead of per-step entries.
+// Space-time reservations of complete agent paths, for re-planning one agent around all the others
+// (LaCAM*'s LNS refiner). A path is the agent's cells at t = 0..T with T its arrival; after T the
+// agent stays parked on its goal forever, which the table records as one park time per cell
+// instead of per-step entries. Contrast HorizonReservationTable, which knows only H steps ahead.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
 #include "mapfbench/grid.hpp"
+#include "mapfbench/kernels/reservation_rule.hpp"
+#include "mapfbench/solution.hpp"
 
-namespace mapfbench::baselines {
+namespace mapfbench::kernels {
 
-using Path = std::vector<int32_t>;
-
-class ReservationTable {
+class PathReservationTable {
  public:
   static constexpr int kNever = std::numeric_limits<int>::max();
 
-  ReservationTable(const Grid& grid, const std::vector<Path>& paths)
+  PathReservationTable(const Grid& grid, const std::vector<Path>& paths)
       : paths_(&paths),
         visits_(size_t(grid.size())),
         park_time_(size_t(grid.size()), kNever),
-        park_agent_(size_t(grid.size()), -1) {}
+        park_agent_(size_t(grid.size()), kNoAgent) {}
 
   // Reserves paths[agent] (as it is now in the path vector given at construction).
   void add(int agent);
   // Releases paths[agent]; call before the path vector entry changes.
   void remove(int agent);
 
-  // The agent occupying `cell` at time t, or -1.
-  int occupant(int32_t cell, int t) const {
+  // The agent occupying `cell` at time t, or kNoAgent.
+  int32_t occupant(int32_t cell, int t) const {
     for (const Visit& v : visits_[size_t(cell)])
       if (v.t == t) return v.agent;
-    return park_time_[size_t(cell)] <= t ? park_agent_[size_t(cell)] : -1;
+    return park_time_[size_t(cell)] <= t ? park_agent_[size_t(cell)] : kNoAgent;
+  }
+  bool holds(int32_t agent, int32_t cell, int t) const {
+    return position((*paths_)[size_t(agent)], t) == cell;
   }
   // Moving from -> to between t and t+1 hits no reserved vertex or swap.
   bool move_free(int32_t from, int32_t to, int t) const {
-    if (occupant(to, t + 1) != -1) return false;
-    if (from == to) return true;
-    const int j = occupant(to, t);
-    return j == -1 || position((*paths_)[size_t(j)], t + 1) != from;
+    return move_respects_reservations(*this, from, to, t);
   }
   // The first time from which `cell` is free forever (0 when never visited): an agent whose goal
   // it is may only park there from then on.
@@ -65,4 +67,4 @@ class ReservationTable {
   std::vector<int32_t> park_agent_;
 };
 
-}  // namespace mapfbench::baselines
+}  // namespace mapfbench::kernels

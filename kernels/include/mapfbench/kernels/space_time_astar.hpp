@@ -1,0 +1,203 @@
+// Single-agent A* in space-time (cell, t) around other agents' reservations, one search written
+// once for its two uses:
+//   plan_to_goal: a complete path, minimal arrival time T after which the agent can stay on its
+//     goal forever, around PathReservationTable, within a cost bound (LaCAM*'s LNS refiner: the
+//     role SIPP plays in Okumura, "Engineering LaCAM*", AAMAS-24);
+//   plan_window: exactly H steps, minimal cost (one per step except waiting on the goal, plus the
+//     exact goal distance of the leaf), around horizon-bounded obstacles (FHHF's space-time
+//     individual planner; Silver, "Cooperative Pathfinding", AIIDE 2005, windowed).
+// Both close (cell, t) on pop and prefer, among equal f, the deeper node (it commits to one of many
+// equal paths); the window search breaks the remaining ties by a counter hash. The scratch (node
+// arena, open heap, closed set) is reused between searches, so a warm search allocates nothing.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "mapfbench/budget.hpp"
+#include "mapfbench/grid.hpp"
+#include "mapfbench/kernels/path_reservation_table.hpp"
+#include "mapfbench/kernels/space_time_hash.hpp"
+#include "mapfbench/rng.hpp"
+#include "mapfbench/solution.hpp"
+
+namespace mapfbench::kernels {
+
+// What plan_window needs besides the distances and the obstacles.
+struct WindowQuery {
+  int agent = 0;
+  int32_t start = 0;
+  int32_t goal = 0;
+  int horizon = 1;
+  int t = 0;  // the time of `start`, for the tie-breaking hash
+  uint64_t seed = 0;
+  int max_expansions = 1;  // the search fails once it has expanded this many nodes
+};
+
+class SpaceTimeAstar {
+ public:
+  // Nodes one plan_to_goal may expand: a refinement step is cheap or skipped.
+  static constexpr int64_t kMaxGoalExpansions = 200000;
+
+  // A shortest path start -> goal with arrival time <= max_cost into `out` (cells at t = 0..T),
+  // free of every reservation. False when none exists within the bound, kMaxGoalExpansions or
+  // the budget. dist(cell) is the agent's exact distance to `goal`.
+  template <class Dist>
+  bool plan_to_goal(const Grid& grid, int32_t start, int32_t goal, Dist&& dist,
+                    const PathReservationTable& reservations, int max_cost, const Budget& budget,
+                    Path& out) {
+    const int free_from = reservations.free_from(goal);
+    if (free_from == PathReservationTable::kNever) return false;
+    ToGoal<Dist> problem{dist, reservations, budget, goal, free_from, max_cost};
+    if (!search(grid, start, max_cost, problem)) return false;
+    out.resize(size_t(nodes_[size_t(found_)].t) + 1);
+    trace(out);
+    return true;
+  }
+
+  // The cheapest H-step path from q.start into path[0..H] whose moves obstacles.allowed(from,
+  // to, k) accepts (k: the arrival offset). False when the cap is reached first or there is no
+  // such path. dist(cell) is the agent's exact distance to q.goal.
+  template <class Dist, class Obstacles>
+  bool plan_window(const Grid& grid, const WindowQuery& q, Dist&& dist, const Obstacles& obstacles,
+                   std::span<int32_t> path) {
+    Window<Dist, Obstacles> problem{dist, obstacles, q};
+    if (!search(grid, q.start, q.horizon, problem)) return false;
+    trace(path);
+    return true;
+  }
+
+ private:
+  struct Node {
+    int32_t cell;
+    int32_t t;
+    int32_t g;
+    int32_t parent;
+  };
+  struct Open {
+    int32_t f;
+    int32_t t;
+    uint64_t tie;
+    int32_t node;
+  };
+  // Smallest f first, then the deepest t, then the smallest tie.
+  struct Later {
+    bool operator()(const Open& a, const Open& b) const {
+      if (a.f != b.f) return a.f > b.f;
+      if (a.t != b.t) return a.t < b.t;
+      return a.tie > b.tie;
+    }
+  };
+
+  // A search problem gives the loop below its heuristic h(cell, t), step costs, bound (pruned),
+  // ties, obstacles (allowed(from, to, t) for the move t -> t + 1) and goal test. The two node
+  // caps are not the same and stay as they were, so that no result changes: the window search
+  // stops as soon as its cap is reached, the goal search still accepts a goal popped after it.
+  template <class Dist>
+  struct ToGoal {
+    static constexpr bool kSkipClosedSuccessors = false;
+    Dist& dist;
+    const PathReservationTable& reservations;
+    const Budget& budget;
+    int32_t goal;
+    int free_from;
+    int max_cost;
+    // Lower bound of the arrival from (cell, t) with g = t: reach the goal, not before it is free.
+    int32_t h(int32_t cell, int32_t t) { return std::max(int32_t(dist(cell)), free_from - t); }
+    int32_t step_cost(int32_t /*from*/, int32_t /*to*/) const { return 1; }
+    bool pruned(int32_t f) const { return f > max_cost; }
+    uint64_t tie(int32_t /*cell*/, int32_t /*t*/) const { return 0; }
+    bool allowed(int32_t from, int32_t to, int32_t t) const {
+      return reservations.move_free(from, to, t);
+    }
+    bool is_goal(int32_t cell, int32_t t) const { return cell == goal && t >= free_from; }
+    bool stop_before_pop(int64_t /*expanded*/) const { return false; }
+    bool stop_after_expanding(int64_t expanded) const {
+      return expanded > kMaxGoalExpansions || ((expanded & 1023) == 0 && budget.expired());
+    }
+  };
+
+  template <class Dist, class Obstacles>
+  struct Window {
+    static constexpr bool kSkipClosedSuccessors = true;
+    Dist& dist;
+    const Obstacles& obstacles;
+    const WindowQuery& q;
+    int32_t h(int32_t cell, int32_t /*t*/) { return int32_t(dist(cell)); }
+    int32_t step_cost(int32_t from, int32_t to) const {
+      return (from == q.goal && to == q.goal) ? 0 : 1;
+    }
+    bool pruned(int32_t /*f*/) const { return false; }
+    uint64_t tie(int32_t cell, int32_t t) const {
+      return counter_hash(q.seed, uint64_t(q.agent), uint64_t(q.t + t), RngPurpose::tie_break,
+                          uint64_t(cell));
+    }
+    bool allowed(int32_t from, int32_t to, int32_t t) const {
+      return obstacles.allowed(from, to, t + 1);
+    }
+    bool is_goal(int32_t /*cell*/, int32_t t) const { return t == q.horizon; }
+    bool stop_before_pop(int64_t expanded) const { return expanded >= q.max_expansions; }
+    bool stop_after_expanding(int64_t /*expanded*/) const { return false; }
+  };
+
+  // The search; `max_t` bounds the time of every node (the closed set's key layout). On success
+  // found_ is the goal node.
+  template <class Problem>
+  bool search(const Grid& grid, int32_t start, int max_t, Problem& problem) {
+    nodes_.clear();
+    open_.clear();
+    closed_.reset(std::max(max_t, 0), 256);
+    if (!push(problem, start, 0, 0, -1)) return false;
+    int64_t expanded = 0;
+    while (!open_.empty()) {
+      if (problem.stop_before_pop(expanded)) return false;
+      std::pop_heap(open_.begin(), open_.end(), Later{});
+      const Open o = open_.back();
+      open_.pop_back();
+      const Node n = nodes_[size_t(o.node)];
+      if (closed_.insert(n.cell, n.t, 0) != SpaceTimeHash::kNone) continue;
+      if (problem.is_goal(n.cell, n.t)) {
+        found_ = o.node;
+        return true;
+      }
+      if (problem.stop_after_expanding(++expanded)) return false;
+      auto relax = [&](int32_t to) {
+        if (!problem.allowed(n.cell, to, n.t)) return;
+        if (Problem::kSkipClosedSuccessors && closed_.get(to, n.t + 1) != SpaceTimeHash::kNone)
+          return;
+        push(problem, to, n.t + 1, n.g + problem.step_cost(n.cell, to), o.node);
+      };
+      for (int32_t to : grid.neighbors(n.cell)) relax(to);
+      relax(n.cell);
+    }
+    return false;
+  }
+
+  // Opens (cell, t) with cost g unless the problem's bound prunes it.
+  template <class Problem>
+  bool push(Problem& problem, int32_t cell, int32_t t, int32_t g, int32_t parent) {
+    const int32_t f = g + problem.h(cell, t);
+    if (problem.pruned(f)) return false;
+    const int32_t id = int32_t(nodes_.size());
+    nodes_.push_back({cell, t, g, parent});
+    open_.push_back({f, t, problem.tie(cell, t), id});
+    std::push_heap(open_.begin(), open_.end(), Later{});
+    return true;
+  }
+
+  // The found path's cells by time into out[0..T].
+  template <class Out>
+  void trace(Out& out) const {
+    for (int32_t k = found_; k != -1; k = nodes_[size_t(k)].parent)
+      out[size_t(nodes_[size_t(k)].t)] = nodes_[size_t(k)].cell;
+  }
+
+  std::vector<Node> nodes_;
+  std::vector<Open> open_;
+  SpaceTimeHash closed_;
+  int32_t found_ = -1;
+};
+
+}  // namespace mapfbench::kernels

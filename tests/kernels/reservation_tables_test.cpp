@@ -1,0 +1,78 @@
+// The two reservation tables share one move rule (vertex and swap conflicts forbidden, following
+// into a cell just left allowed) and differ in what happens after the reserved part: the horizon
+// table knows nothing beyond H, the path table keeps an arrived agent parked on its goal forever.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "mapfbench/kernels/horizon_reservation_table.hpp"
+#include "mapfbench/kernels/path_reservation_table.hpp"
+#include "tests/test_support.hpp"
+
+namespace mapfbench {
+namespace {
+
+// One row of 6 cells (ids 0..5). The reserved agent 0 walks 1 -> 2 -> 3 and then stays on 3.
+const std::vector<int32_t> kWalk = {1, 2, 3, 3};
+
+TEST(ReservationTables, TheMoveRuleIsTheSameForBoth) {
+  const auto grid = testing::grid_from_rows({"......"});
+  kernels::HorizonReservationTable window;
+  window.reset(3, 1);
+  window.add(0, kWalk);
+  const std::vector<Path> paths = {Path{1, 2, 3}};  // arrives at t = 2, then parked on 3
+  kernels::PathReservationTable full(*grid, paths);
+  full.add(0);
+  struct Move {
+    int32_t from, to;
+    int t;  // departure; arrival t + 1
+    bool allowed;
+  };
+  const std::vector<Move> moves = {
+      {0, 1, 0, true},   // following agent 0 into 1, which it leaves at the same time
+      {2, 1, 0, false},  // swap: agent 0 goes 1 -> 2 while we go 2 -> 1
+      {0, 0, 0, true},   // waiting where nobody comes
+      {3, 2, 0, false},  // vertex: 2 is held at t = 1
+      {4, 3, 1, false},  // vertex: agent 0 arrives on 3 at t = 2
+      {5, 4, 2, true},   // next to it
+  };
+  for (const Move& m : moves) {
+    EXPECT_EQ(full.move_free(m.from, m.to, m.t), m.allowed) << m.from << " -> " << m.to;
+    EXPECT_EQ(window.move_allowed(m.from, m.to, m.t + 1), m.allowed) << m.from << " -> " << m.to;
+  }
+}
+
+TEST(ReservationTables, BeyondTheHorizonNothingIsKnown) {
+  kernels::HorizonReservationTable window;
+  window.reset(3, 1);
+  window.add(0, kWalk);
+  EXPECT_FALSE(window.move_allowed(4, 3, 3));  // offset 3: agent 0 is on 3
+  EXPECT_TRUE(window.move_allowed(4, 3, 4));   // offset 4: beyond H
+  EXPECT_EQ(window.occupant(3, 3), 0);
+  EXPECT_EQ(window.occupant(3, 4), kernels::kNoAgent);
+  EXPECT_TRUE(window.path_allowed(std::vector<int32_t>{5, 5, 4, 4}));
+  EXPECT_FALSE(window.path_allowed(std::vector<int32_t>{5, 4, 3, 3}));
+}
+
+TEST(ReservationTables, AnArrivedAgentStaysParkedForever) {
+  const auto grid = testing::grid_from_rows({"......"});
+  std::vector<Path> paths = {Path{1, 2, 3}, Path{5, 4, 4, 4}};
+  kernels::PathReservationTable full(*grid, paths);
+  full.add(0);
+  EXPECT_EQ(full.occupant(3, 2), 0);
+  EXPECT_EQ(full.occupant(3, 1000), 0);
+  EXPECT_FALSE(full.move_free(4, 3, 999));
+  EXPECT_EQ(full.free_from(3), kernels::PathReservationTable::kNever);
+  EXPECT_EQ(full.free_from(2), 2);  // visited at t = 1, free from t = 2 on
+  EXPECT_EQ(full.free_from(0), 0);
+  full.add(1);
+  EXPECT_EQ(full.occupant(4, 1), 1);
+  full.remove(0);
+  EXPECT_EQ(full.occupant(3, 1000), kernels::kNoAgent);
+  EXPECT_EQ(full.occupant(2, 1), kernels::kNoAgent);
+  EXPECT_EQ(full.free_from(3), 0);
+  EXPECT_EQ(kernels::PathReservationTable::position(paths[0], 7), 3);
+}
+
+}  // namespace
+}  // namespace mapfbench
