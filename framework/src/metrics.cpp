@@ -29,7 +29,7 @@ int64_t sum_of_costs(const Instance& instance, const Solution& solution) {
   return soc;
 }
 
-void compute_lower_bounds(const Instance& instance, DistanceTable& dist, Metrics& m) {
+void compute_lower_bounds(const Instance& instance, Distances& dist, Metrics& m) {
   m.soc_lb = 0;
   m.makespan_lb = 0;
   for (int i = 0; i < instance.num_agents(); ++i) {
@@ -39,7 +39,7 @@ void compute_lower_bounds(const Instance& instance, DistanceTable& dist, Metrics
   }
 }
 
-Metrics compute_metrics(const Instance& instance, const Solution& solution, DistanceTable* dist) {
+Metrics compute_metrics(const Instance& instance, const Solution& solution, Distances* dist) {
   Metrics m;
   for (int c : agent_costs(instance, solution)) {
     m.soc += c;

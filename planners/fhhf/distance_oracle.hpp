@@ -1,6 +1,7 @@
-// Exact goal distances for FHHF, computed only as far as the queries need: one resumable reverse
-// A* per agent (Silver, "Cooperative Pathfinding", AIIDE 2005, Reverse Resumable A*), searched
-// from the agent's goal toward the queried cell with the Manhattan heuristic.
+// Exact goal distances for FHHF (a Distances engine), computed only as far as the queries need:
+// one resumable reverse A* per agent (Silver, "Cooperative Pathfinding", AIIDE 2005, Reverse
+// Resumable A*), searched from the agent's goal toward the queried cell with the Manhattan
+// heuristic.
 //
 // Why not a full BFS per goal: the first executed step only needs distances around each agent's
 // start, and a full BFS of warehouse-20-40-10-2-2 for 900 goals costs ~700 ms. Exactness: a cell
@@ -15,27 +16,25 @@
 
 #include <cstdint>
 #include <cstdlib>
-#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
 
+#include "mapfbench/distances.hpp"
 #include "mapfbench/grid.hpp"
 
 namespace mapfbench::fhhf {
 
-class DistanceOracle {
+class DistanceOracle final : public Distances {
  public:
-  static constexpr int32_t kInf = std::numeric_limits<int32_t>::max() / 4;
-
   DistanceOracle(const Grid& grid, std::span<const int32_t> goals);
 
   // Exact 4-connected distance from `cell` to the agent's goal (kInf when unreachable).
-  int32_t get(int agent, int32_t cell);
+  int32_t get(int agent, int32_t cell) override;
   // The exact distance if already known without searching, else -1.
   int32_t peek(int agent, int32_t cell) const;
 
-  int num_agents() const { return static_cast<int>(searches_.size()); }
+  int num_agents() const override { return static_cast<int>(searches_.size()); }
   int64_t expansions(int agent) const { return searches_[size_t(agent)].expanded; }
   int64_t total_expansions() const;
 

@@ -1,5 +1,5 @@
-// Lazy per-goal shortest-path distances: a backward BFS from each agent's goal that expands only
-// as far as the queries so far needed, and resumes from where it stopped.
+// Lazy per-goal shortest-path distances (a Distances engine): a backward BFS from each agent's
+// goal that expands only as far as the queries so far needed, and resumes from where it stopped.
 //
 // Thread safety, by design: queries for different agents may run concurrently (each agent's
 // table is separate memory); queries for the same agent must come from one thread at a time.
@@ -14,23 +14,21 @@
 
 #include <cstdint>
 #include <functional>
-#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
 
+#include "mapfbench/distances.hpp"
 #include "mapfbench/grid.hpp"
 
 namespace mapfbench {
 
-class DistanceTable {
+class DistanceTable final : public Distances {
  public:
-  static constexpr int32_t kInf = std::numeric_limits<int32_t>::max() / 2;
-
   DistanceTable(const Grid& grid, std::span<const int32_t> goals);
 
   // Exact 4-connected distance from `cell` to agent's goal (kInf when unreachable).
-  int32_t get(int agent, int32_t cell) {
+  int32_t get(int agent, int32_t cell) override {
     auto& t = tables_[static_cast<size_t>(agent)];
     if (compact_) {
       if (t.dist16 != nullptr) {
@@ -52,7 +50,7 @@ class DistanceTable {
   void complete_all(const std::function<bool()>& stop);
   // Cells settled so far for an agent (how far its lazy BFS went).
   int64_t settled(int agent) const;
-  int num_agents() const { return static_cast<int>(tables_.size()); }
+  int num_agents() const override { return static_cast<int>(tables_.size()); }
 
  private:
   static constexpr int32_t kUnknown = -1;

@@ -20,9 +20,10 @@ struct Metrics {
 // Cost of every agent (the solution must end with every agent at its goal).
 std::vector<int> agent_costs(const Instance& instance, const Solution& solution);
 int64_t sum_of_costs(const Instance& instance, const Solution& solution);
-// SOC_LB and makespan_LB from exact distances (uses `dist` when given, else computes them).
+// SOC_LB and makespan_LB from exact distances (any engine's; when none is given, a
+// DistanceTable is built).
 Metrics compute_metrics(const Instance& instance, const Solution& solution,
-                        DistanceTable* dist = nullptr);
-void compute_lower_bounds(const Instance& instance, DistanceTable& dist, Metrics& m);
+                        Distances* dist = nullptr);
+void compute_lower_bounds(const Instance& instance, Distances& dist, Metrics& m);
 
 }  // namespace mapfbench

@@ -1,5 +1,6 @@
 // The FHHF distance oracle must be exact: it is compared with a full BFS on random maps, over
-// queries in an order that forces many re-aimings of each agent's search.
+// queries in an order that forces many re-aimings of each agent's search. Both engines answer
+// through the framework's Distances interface, with the one infinity it defines.
 #include <gtest/gtest.h>
 
 #include "mapfbench/distance_table.hpp"
@@ -14,22 +15,26 @@ TEST(FhhfDistanceOracle, MatchesFullBfsOnRandomQueries) {
   for (uint64_t seed : {1u, 2u, 3u}) {
     const Instance inst = testing::random_instance(40, 30, 0.25, 20, seed);
     const Grid& g = *inst.grid;
-    DistanceOracle oracle(g, inst.goals);
-    DistanceTable bfs(g, inst.goals);
+    DistanceOracle oracle_engine(g, inst.goals);
+    DistanceTable bfs_engine(g, inst.goals);
+    Distances& oracle = oracle_engine;
+    Distances& bfs = bfs_engine;
+    ASSERT_EQ(oracle.num_agents(), bfs.num_agents());
     SplitMix64 rng(seed);
+    int unreachable = 0;
     for (int q = 0; q < 4000; ++q) {
       const int a = int(rng.below(uint64_t(inst.num_agents())));
       const int32_t c = int32_t(rng.below(uint64_t(g.size())));
       if (!g.passable(c)) continue;
       const int32_t want = bfs.get(a, c);
       const int32_t got = oracle.get(a, c);
-      if (want >= DistanceTable::kInf)
-        EXPECT_EQ(got, DistanceOracle::kInf) << "agent " << a << " cell " << c;
-      else
-        EXPECT_EQ(got, want) << "agent " << a << " cell " << c;
-      const int32_t known = oracle.peek(a, c);
+      EXPECT_EQ(got, want) << "agent " << a << " cell " << c;
+      unreachable += want == Distances::kInf ? 1 : 0;
+      const int32_t known = oracle_engine.peek(a, c);
       EXPECT_EQ(known, got);
     }
+    // 25 % obstacles leave pockets cut off from the goals: kInf is exercised too.
+    EXPECT_GT(unreachable, 0) << "seed " << seed;
   }
 }
 
