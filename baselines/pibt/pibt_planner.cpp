@@ -1,18 +1,19 @@
-// The `pibt` baseline: PIBT (Okumura et al., AIJ 2022) run step by step until every agent is at
-// its goal or the step limit. Each step is one call of the shared PIBT kernel with agents ordered
-// by PIBT's priorities (kernels::PibtPriorities).
+// The `pibt` baseline: PIBT (Okumura et al., AIJ 2022) run step by step, through the framework's
+// online loop, until every agent is at its goal or the step limit. Each step is one call of the
+// shared PIBT kernel with agents ordered by PIBT's priorities (kernels::PibtPriorities).
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
 #include "mapfbench/distance_table.hpp"
 #include "mapfbench/kernels/pibt_kernel.hpp"
 #include "mapfbench/kernels/pibt_priorities.hpp"
-#include "mapfbench/planner.hpp"
+#include "mapfbench/online_planner.hpp"
 
 namespace mapfbench::baselines {
 namespace {
 
-class PibtPlanner final : public Planner {
+class PibtPlanner final : public OnlinePlanner {
  public:
   PibtPlanner(Params& params, const Context& ctx)
       : seed_(ctx.seed),
@@ -24,56 +25,52 @@ class PibtPlanner final : public Planner {
     if (max_steps_ <= 0) throw Error(params.owner() + ": max_steps must be positive");
   }
 
+  // Steppable, but a one-shot baseline: timed as an offline planner, so its TNBE is the time
+  // the complete solution exists (the framework's loop marks it with its SOC).
   Capabilities capabilities() const override { return {}; }
 
-  PlanResult solve(const Instance& instance, const Budget& budget, Observer& obs) override {
-    PlanResult result;
+  void reset(const Instance& instance) override {
     const int n = instance.num_agents();
-    DistanceTable dist(*instance.grid, instance.goals);
-    kernels::PibtKernel kernel(*instance.grid);
-    if (swap_) kernel.set_swap(instance.goals);
-    auto d = [&](int i, int32_t c) { return dist.get(i, c); };
-
-    kernels::PibtPriorities priorities;
-    priorities.reset(n, seed_);
-    std::vector<int> order(static_cast<size_t>(n));
-    std::iota(order.begin(), order.end(), 0);
-
-    Solution& sol = result.solution;
-    sol.push_back(instance.starts);
-    Config to(static_cast<size_t>(n));
-    const int limit = std::min(max_steps_, budget.max_steps());
-    for (int t = 0;; ++t) {
-      const Config& cur = sol.back();
-      if (cur == instance.goals) {
-        result.status = Status::solved;
-        obs.improved(0);  // marks the first (and only) solution; SOC is computed by the harness
-        break;
-      }
-      if (t >= limit) {
-        result.status = Status::failed;
-        result.message = "step limit " + std::to_string(limit) + " reached";
-        break;
-      }
-      if (budget.expired()) {
-        result.status = Status::timeout;
-        result.message = "time limit reached after " + std::to_string(t) + " steps";
-        break;
-      }
-      priorities.advance(cur, instance.goals);
-      priorities.sort(order);  // ties keep the last step's order
-      std::fill(to.begin(), to.end(), kernels::PibtKernel::kUndecided);
-      kernel.step(cur, to, order, d, seed_, t);
-      sol.push_back(to);
-    }
-    result.stats["steps"] = int(sol.size()) - 1;
-    return result;
+    goals_ = instance.goals;
+    current_ = instance.starts;
+    next_.assign(size_t(n), kernels::PibtKernel::kUndecided);
+    t_ = 0;
+    dist_.emplace(*instance.grid, instance.goals);
+    kernel_.emplace(*instance.grid);
+    if (swap_) kernel_->set_swap(goals_);
+    priorities_.reset(n, seed_);
+    order_.resize(size_t(n));
+    std::iota(order_.begin(), order_.end(), 0);
   }
+
+  const Config& step(const Budget& /*budget*/) override {
+    priorities_.advance(current_, goals_);
+    priorities_.sort(order_);
+    std::fill(next_.begin(), next_.end(), kernels::PibtKernel::kUndecided);
+    auto d = [&](int i, int32_t c) { return dist_->get(i, c); };
+    kernel_->step(current_, next_, order_, d, seed_, t_);
+    current_.swap(next_);
+    ++t_;
+    return current_;
+  }
+
+  const Config& current() const override { return current_; }
+  bool done() const override { return current_ == goals_; }
+  Json stats() const override { return Json{{"steps", t_}}; }
+  int max_steps() const override { return max_steps_; }
 
  private:
   uint64_t seed_;
   int max_steps_;
   bool swap_;
+
+  // Run state, between reset() and the end of the run.
+  Config goals_, current_, next_;
+  int t_ = 0;
+  std::optional<DistanceTable> dist_;
+  std::optional<kernels::PibtKernel> kernel_;
+  kernels::PibtPriorities priorities_;
+  std::vector<int> order_;  // by priority; re-sorted each step, so ties keep the last order
 };
 
 }  // namespace

@@ -2,7 +2,9 @@
 #include "mapfbench/planner.hpp"
 
 #include <exception>
+#include <optional>
 
+#include "mapfbench/metrics.hpp"
 #include "mapfbench/online_planner.hpp"
 
 namespace mapfbench {
@@ -30,12 +32,18 @@ Capabilities OnlinePlanner::capabilities() const {
 PlanResult OnlinePlanner::solve(const Instance& instance, const Budget& budget, Observer& obs) {
   PlanResult result;
   reset(instance);
+  // An online planner's plan is executable once step 0 -> 1 is final (TNBE), so each step is
+  // timed and checked as it comes. A stepped planner run as a one-shot baseline
+  // (capabilities().online false, e.g. PIBT) is an offline planner: its TNBE is when the whole
+  // solution exists, and the harness validates that solution whole, as every offline one's.
+  const bool online = capabilities().online;
+  std::optional<TransitionChecker> checker;
+  if (online) checker.emplace(*instance.grid);
   Solution& sol = result.solution;
   sol.push_back(current());
-  TransitionChecker checker(*instance.grid);
   const int limit = std::min(max_steps(), budget.max_steps());
   int t = 0;
-  if (done()) obs.first_action();  // nothing to plan: the (empty) plan is executable at once
+  if (online && done()) obs.first_action();  // nothing to plan: executable at once
   while (!done()) {
     if (t >= limit) {
       result.status = Status::failed;
@@ -49,20 +57,25 @@ PlanResult OnlinePlanner::solve(const Instance& instance, const Budget& budget, 
     }
     const auto t0 = Clock::now();
     const Config& next = step(budget);
-    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    if (t == 0) obs.first_action();
-    obs.record_step(t, ms);
-    if (auto v = checker.check(sol.back(), next, t)) {
-      result.status = Status::failed;
-      result.message = "planner produced an invalid step: " + v->message;
-      sol.push_back(next);
-      result.stats = stats();
-      return result;
+    if (online) {
+      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      if (t == 0) obs.first_action();
+      obs.record_step(t, ms);
+      if (auto v = checker->check(sol.back(), next, t)) {
+        result.status = Status::failed;
+        result.message = "planner produced an invalid step: " + v->message;
+        sol.push_back(next);
+        result.stats = stats();
+        return result;
+      }
     }
     sol.push_back(next);
     ++t;
   }
-  if (done()) result.status = Status::solved;
+  if (done()) {
+    result.status = Status::solved;
+    if (!online) obs.improved(sum_of_costs(instance, sol));  // its first and only solution
+  }
   result.stats = stats();
   return result;
 }

@@ -1,5 +1,6 @@
 // The observer's events and the step-time summary, and the framework's one online loop
-// (OnlinePlanner::solve) on a tiny steppable planner: solved, step limit, invalid step.
+// (OnlinePlanner::solve) on a tiny steppable planner: solved, step limit, invalid step, and the
+// offline timing of a stepped planner that says it is not online.
 #include "mapfbench/observer.hpp"
 
 #include <gtest/gtest.h>
@@ -68,10 +69,15 @@ TEST(SummarizeSteps, NearestRankPercentiles) {
 }
 
 // Each agent steps to its neighbour closest to its goal (fine for one agent); optionally
-// teleports at step `jump_at` so the framework's per-step check has something to catch.
+// teleports at step `jump_at` so the framework's per-step check has something to catch, and
+// optionally says it is not online (a one-shot baseline built from steps, like PIBT).
 class GreedyWalker final : public OnlinePlanner {
  public:
-  GreedyWalker(int max_steps, int jump_at) : max_steps_(max_steps), jump_at_(jump_at) {}
+  GreedyWalker(int max_steps, int jump_at, bool online = true)
+      : max_steps_(max_steps), jump_at_(jump_at), online_(online) {}
+  Capabilities capabilities() const override {
+    return online_ ? OnlinePlanner::capabilities() : Capabilities{};
+  }
   void reset(const Instance& instance) override {
     inst_ = &instance;
     dist_ = std::make_unique<DistanceTable>(*instance.grid, instance.goals);
@@ -98,6 +104,7 @@ class GreedyWalker final : public OnlinePlanner {
 
  private:
   int max_steps_, jump_at_;
+  bool online_;
   const Instance* inst_ = nullptr;
   std::unique_ptr<DistanceTable> dist_;
   Config cur_;
@@ -165,6 +172,25 @@ TEST_F(OnlineLoop, NothingToDoIsSolvedAtOnce) {
   EXPECT_EQ(r.status, Status::solved);
   EXPECT_EQ(r.solution.size(), 1u);
   EXPECT_TRUE(obs.first_action_ms().has_value());
+}
+
+TEST_F(OnlineLoop, AnOfflineSteppedPlannerIsTimedAtItsCompleteSolutionWithItsSoc) {
+  GreedyWalker p(100, -1, /*online=*/false);
+  Observer obs;
+  const PlanResult r = p.solve(inst_, Budget::unlimited(), obs);
+  EXPECT_EQ(r.status, Status::solved);
+  ASSERT_EQ(r.solution.size(), 6u);
+  EXPECT_TRUE(obs.step_ms().empty());  // no per-step times: it is not executed while it plans
+  ASSERT_EQ(obs.improvements().size(), 1u);
+  EXPECT_EQ(obs.improvements()[0].soc, 5);  // the real SOC, never a placeholder
+  ASSERT_TRUE(obs.first_action_ms().has_value());
+  EXPECT_EQ(*obs.first_action_ms(), obs.improvements()[0].ms);
+  // Unsolved: no solution, so no improvement and no first action.
+  GreedyWalker q(3, -1, /*online=*/false);
+  Observer none;
+  EXPECT_EQ(q.solve(inst_, Budget::unlimited(), none).status, Status::failed);
+  EXPECT_TRUE(none.improvements().empty());
+  EXPECT_FALSE(none.first_action_ms().has_value());
 }
 
 }  // namespace

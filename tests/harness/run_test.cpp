@@ -72,6 +72,12 @@ TEST(RunOne, PibtOnTheCorridorGivesACompleteRecord) {
   EXPECT_EQ(r["soc"], 6);
   EXPECT_EQ(r["makespan"], 6);
   EXPECT_EQ(r["steps"], 6);
+  // PIBT is timed as a one-shot baseline: TNBE is when its solution exists, recorded with the
+  // solution's real SOC; it has no per-step times.
+  ASSERT_EQ(r["stats"]["improvements"].size(), 1u);
+  EXPECT_EQ(r["stats"]["improvements"][0][1], 6);
+  EXPECT_EQ(r["stats"]["improvements"][0][0], r["tnbe_ms"]);
+  EXPECT_TRUE(r["step_ms_p50"].is_null());
   EXPECT_EQ(r["params"]["max_steps"], 100000);
   EXPECT_FALSE(out.solution.empty());
   EXPECT_EQ(r["run_id"], make_run_id(corridor_spec("pibt"), r["params"]));

@@ -90,7 +90,7 @@ grep -q '^6:(6,1),$' "$tmp/sol.txt" || fail "unexpected final step in the soluti
 
 run 1 "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_steps=2
 [[ "$(json_field success)" == "False" ]] || fail "an unsolved run reported success"
-[[ "$(json_field error)" == "step limit 2 reached" ]] || fail "unexpected error: $(json_field error)"
+[[ "$(json_field error)" == "step limit 2 reached before all agents arrived" ]] || fail "unexpected error: $(json_field error)"
 
 # --- validate: 0 and the metrics when valid; 1 and the first violation; 2 on a bad file --------
 run 0 "$bin" validate "${corridor[@]}" --agents 1 --solution "$tmp/sol.txt"

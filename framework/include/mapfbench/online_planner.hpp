@@ -24,8 +24,11 @@ class OnlinePlanner : public Planner {
   // The planner's own step limit (e.g. a max_steps parameter); the budget's cap also applies.
   virtual int max_steps() const = 0;
 
-  // reset, then step until done, the step limit, or the deadline. Each step is checked with the
-  // TransitionChecker as it is produced; an invalid step ends the run as failed.
+  // reset, then step until done, the step limit, or the deadline. An online planner's steps are
+  // timed and checked with the TransitionChecker as they are produced; an invalid step ends the
+  // run as failed. A planner whose capabilities() say it is not online (a one-shot baseline
+  // built from steps) is timed as an offline one: its first action is the complete solution,
+  // reported to the observer with its SOC.
   PlanResult solve(const Instance& instance, const Budget& budget, Observer& obs) final;
 };
 

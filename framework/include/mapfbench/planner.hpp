@@ -17,7 +17,7 @@ const char* to_string(Status status);
 
 struct Capabilities {
   bool anytime = false;        // keeps improving until the deadline
-  bool online = false;         // an OnlinePlanner (steppable)
+  bool online = false;         // executes while it plans (an OnlinePlanner's default; see there)
   bool multithreaded = false;  // uses more than one thread when given them
 };
 

@@ -49,7 +49,7 @@ TEST(PibtSolve, CorridorWithASidePocket) {
     EXPECT_FALSE(validate(inst, classic.solution).has_value());
   } else {
     EXPECT_EQ(classic.status, Status::failed);
-    EXPECT_EQ(classic.message, "step limit 200 reached");
+    EXPECT_EQ(classic.message, "step limit 200 reached before all agents arrived");
   }
   // The swap operation (Engineering LaCAM*, AAMAS-24) is what lets PIBT pass there.
   if (!pibt_has_param("swap"))
