@@ -122,22 +122,46 @@ void FhhfPlanner::rebuild_committed() {
     if (committed_[size_t(a)]) committed_table_.add(a, paths_.row(a));
 }
 
+bool FhhfPlanner::fits_committed(std::span<const int> group) const {
+  return std::all_of(group.begin(), group.end(),
+                     [&](int a) { return committed_table_.path_allowed(paths_.row(a)); });
+}
+
+// One timestep: the paper's stages ① to ⑥ in order, each timed for the statistics.
 const Config& FhhfPlanner::step(const Budget& /*budget*/) {
   std::array<double, kNumStages> ms{};
   auto t0 = Clock::now();
   priorities_.advance(current_, goals_);
   const StageContext ctx = context();
-  const int n = int(current_.size());
+  plan_individually(ctx);  // ①
+  ms[kIndividual] = ms_since(t0);
+  commit_conflict_free(ctx);  // ②
+  ms[kDetect] = ms_since(t0);
+  group_conflicting(ctx);  // ③
+  ms[kGroup] = ms_since(t0);
+  resolve_groups(ctx);  // ④
+  ms[kResolve] = ms_since(t0);
+  const bool gave_up = !relieve_congestion(ctx);  // ⑤
+  ms[kCongestion] = ms_since(t0);
+  execute_first_step(gave_up);  // ⑥
+  ms[kMerge] = ms_since(t0);
+  record_stage_times(ms);
+  return current_;
+}
 
-  // ① Individual H-step plans, in parallel over agents.
+// ① Individual H-step plans, in parallel over agents.
+void FhhfPlanner::plan_individually(const StageContext& ctx) {
+  const int n = int(current_.size());
   replan_ok_.assign(size_t(n), 1);
   mapfbench::parallel_for(tbb::blocked_range<int>(0, n, 8), [&](const tbb::blocked_range<int>& r) {
     for (int a = r.begin(); a < r.end(); ++a)
       replan_ok_[size_t(a)] = individual_->plan(ctx, a, SpaceTimeObstacles{}, paths_.row(a));
   });
-  ms[kIndividual] = ms_since(t0);
+}
 
-  // ② Conflict detection; conflict-free agents committed, the rest replanned around them.
+// ② Conflict detection; conflict-free agents committed, the rest replanned around them.
+void FhhfPlanner::commit_conflict_free(const StageContext& ctx) {
+  const int n = int(current_.size());
   detector_->detect(ctx, all_, paths_, conflicts_);
   std::fill(committed_.begin(), committed_.end(), 0);
   committed_table_.clear();
@@ -155,39 +179,44 @@ const Config& FhhfPlanner::step(const Budget& /*budget*/) {
   }
   totals_.finalized_stage1 += n - int64_t(remaining_.size());
   pairs_ = conflicts_.pairs;
-  for (int round = 0; round < replan_rounds_ && !remaining_.empty(); ++round) {
-    const SpaceTimeObstacles obstacles(&committed_table_);
-    const int m = int(remaining_.size());
-    replan_ok_.assign(size_t(m), 0);
-    mapfbench::parallel_for(
-        tbb::blocked_range<int>(0, m, 4), [&](const tbb::blocked_range<int>& r) {
-          for (int i = r.begin(); i < r.end(); ++i) {
-            const int a = remaining_[size_t(i)];
-            // Only a replan that gets closer counts: waiting out the horizon behind a committed
-            // agent that will not move is left to the resolver and the congestion module.
-            replan_ok_[size_t(i)] = replanner_->plan(ctx, a, obstacles, paths_.row(a)) &&
-                                    progresses(ctx, a, paths_.row(a));
-          }
-        });
-    replanned_.clear();
-    for (int i = 0; i < m; ++i)
-      if (replan_ok_[size_t(i)]) replanned_.push_back(remaining_[size_t(i)]);
-    detector_->detect(ctx, replanned_, paths_, conflicts_);
-    pairs_.insert(pairs_.end(), conflicts_.pairs.begin(), conflicts_.pairs.end());
-    size_t keep = 0;
-    for (int i = 0; i < m; ++i) {
-      const int a = remaining_[size_t(i)];
-      if (replan_ok_[size_t(i)] && !conflicts_.flagged[size_t(a)])
-        commit(a);
-      else
-        remaining_[keep++] = a;
-    }
-    remaining_.resize(keep);
-  }
+  for (int round = 0; round < replan_rounds_ && !remaining_.empty(); ++round)
+    replan_around_committed(ctx);
   totals_.finalized_stage2 += n - int64_t(remaining_.size());
-  ms[kDetect] = ms_since(t0);
+}
 
-  // ③ Grouping of the still-conflicting agents.
+// One round of stage ②'s replanning: the remaining agents replanned in parallel around the
+// committed ones; those conflict-free among themselves too are committed.
+void FhhfPlanner::replan_around_committed(const StageContext& ctx) {
+  const SpaceTimeObstacles obstacles(&committed_table_);
+  const int m = int(remaining_.size());
+  replan_ok_.assign(size_t(m), 0);
+  mapfbench::parallel_for(tbb::blocked_range<int>(0, m, 4), [&](const tbb::blocked_range<int>& r) {
+    for (int i = r.begin(); i < r.end(); ++i) {
+      const int a = remaining_[size_t(i)];
+      // Only a replan that gets closer counts: waiting out the horizon behind a committed agent
+      // that will not move is left to the resolver and the congestion module.
+      replan_ok_[size_t(i)] =
+          replanner_->plan(ctx, a, obstacles, paths_.row(a)) && progresses(ctx, a, paths_.row(a));
+    }
+  });
+  replanned_.clear();
+  for (int i = 0; i < m; ++i)
+    if (replan_ok_[size_t(i)]) replanned_.push_back(remaining_[size_t(i)]);
+  detector_->detect(ctx, replanned_, paths_, conflicts_);
+  pairs_.insert(pairs_.end(), conflicts_.pairs.begin(), conflicts_.pairs.end());
+  size_t keep = 0;
+  for (int i = 0; i < m; ++i) {
+    const int a = remaining_[size_t(i)];
+    if (replan_ok_[size_t(i)] && !conflicts_.flagged[size_t(a)])
+      commit(a);
+    else
+      remaining_[keep++] = a;
+  }
+  remaining_.resize(keep);
+}
+
+// ③ Grouping of the still-conflicting agents.
+void FhhfPlanner::group_conflicting(const StageContext& ctx) {
   pairs_.erase(std::remove_if(pairs_.begin(), pairs_.end(),
                               [&](const std::pair<int, int>& p) {
                                 return committed_[size_t(p.first)] || committed_[size_t(p.second)];
@@ -201,11 +230,13 @@ const Config& FhhfPlanner::step(const Budget& /*budget*/) {
   totals_.max_groups = std::max(totals_.max_groups, G);
   totals_.largest_group_sum += largest;
   totals_.largest_group_max = std::max(totals_.largest_group_max, largest);
-  ms[kGroup] = ms_since(t0);
+}
 
-  // ④ Groups replanned in parallel around the committed agents, then committed in group order;
-  // a group that clashes with an earlier one (possible with groupers that do not guarantee
-  // independence) is treated as failed.
+// ④ Groups replanned in parallel around the committed agents, then committed in group order;
+// a group that clashes with an earlier one (possible with groupers that do not guarantee
+// independence) is treated as failed.
+void FhhfPlanner::resolve_groups(const StageContext& ctx) {
+  const int G = groups_.size();
   group_ok_.assign(size_t(G), 0);
   mapfbench::parallel_for(tbb::blocked_range<int>(0, G, 1), [&](const tbb::blocked_range<int>& r) {
     for (int g = r.begin(); g < r.end(); ++g)
@@ -214,42 +245,42 @@ const Config& FhhfPlanner::step(const Budget& /*budget*/) {
   for (int g = 0; g < G; ++g) {
     if (!group_ok_[size_t(g)]) continue;
     const auto members = groups_.group(g);
-    bool clash = false;
-    for (int a : members)
-      if (!committed_table_.path_allowed(paths_.row(a))) clash = true;
-    if (clash) {
+    if (!fits_committed(members)) {
       group_ok_[size_t(g)] = 0;
       ++totals_.commit_conflicts;
       continue;
     }
     for (int a : members) commit(a);
   }
-  ms[kResolve] = ms_since(t0);
+}
 
-  // ⑤ Congestion: failed groups enlarged and retried one by one (each retry sees everything
-  // committed so far), bounded by the module; giving up means the fallback.
-  bool fallback = false;
-  for (int g = 0; g < G && !fallback; ++g) {
+// ⑤ Congestion: failed groups enlarged and retried one by one (each retry sees everything
+// committed so far), bounded by the module. False when it gave up: the step is the fallback's.
+bool FhhfPlanner::relieve_congestion(const StageContext& ctx) {
+  const int G = groups_.size();
+  for (int g = 0; g < G; ++g) {
     if (group_ok_[size_t(g)]) continue;
     ++totals_.congestion_events;
     const auto members = groups_.group(g);
     failed_group_.assign(members.begin(), members.end());
-    if (!resolve_failed_group(ctx, failed_group_)) fallback = true;
+    if (!resolve_failed_group(ctx, failed_group_)) return false;
   }
-  ms[kCongestion] = ms_since(t0);
+  return true;
+}
 
-  // ⑥ Merge and execute the first step only.
+// ⑥ Merge and execute the first step only.
+void FhhfPlanner::execute_first_step(bool fallback) {
   if (fallback || !merge_first_step()) fallback_step();
   current_.swap(next_);
   ++t_;
-  ms[kMerge] = ms_since(t0);
+}
 
+void FhhfPlanner::record_stage_times(const std::array<double, kNumStages>& ms) {
   ++totals_.steps;
   for (int s = 0; s < kNumStages; ++s) {
     totals_.stage_ms[size_t(s)] += ms[size_t(s)];
     totals_.stage_ms_max[size_t(s)] = std::max(totals_.stage_ms_max[size_t(s)], ms[size_t(s)]);
   }
-  return current_;
 }
 
 bool FhhfPlanner::resolve_failed_group(const StageContext& ctx, std::vector<int>& group) {
@@ -265,11 +296,7 @@ bool FhhfPlanner::resolve_failed_group(const StageContext& ctx, std::vector<int>
     if (released) rebuild_committed();
     // Progress is still required once enlarged: accepting stalled plans here lets the group
     // oscillate forever, while the one-step PIBT fallback (persistent priorities) does not.
-    if (!solve_group(ctx, group, /*require_progress=*/true)) continue;
-    bool clash = false;
-    for (int a : group)
-      if (!committed_table_.path_allowed(paths_.row(a))) clash = true;
-    if (clash) continue;
+    if (!solve_group(ctx, group, /*require_progress=*/true) || !fits_committed(group)) continue;
     for (int a : group) commit(a);
     return true;
   }

@@ -42,8 +42,19 @@ class FhhfPlanner final : public OnlinePlanner {
   enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kMerge, kNumStages };
 
   StageContext context();
+  // The stages of one step, in the paper's order.
+  void plan_individually(const StageContext& ctx);        // ①
+  void commit_conflict_free(const StageContext& ctx);     // ②
+  void replan_around_committed(const StageContext& ctx);  // ②, one round
+  void group_conflicting(const StageContext& ctx);        // ③
+  void resolve_groups(const StageContext& ctx);           // ④
+  bool relieve_congestion(const StageContext& ctx);       // ⑤; false: gave up
+  void execute_first_step(bool fallback);                 // ⑥
+  void record_stage_times(const std::array<double, kNumStages>& ms);
+
   void commit(int agent);
   void rebuild_committed();
+  bool fits_committed(std::span<const int> group) const;
   bool progresses(const StageContext& ctx, int agent, std::span<const int32_t> path) const;
   bool solve_group(const StageContext& ctx, std::span<const int> group, bool require_progress);
   bool resolve_failed_group(const StageContext& ctx, std::vector<int>& group);
