@@ -10,7 +10,9 @@
 #include <optional>
 #include <vector>
 
-#include "baselines/pibt/pibt_kernel.hpp"
+#include "mapfbench/kernels/horizon_reservation_table.hpp"
+#include "mapfbench/kernels/pibt_kernel.hpp"
+#include "mapfbench/kernels/pibt_priorities.hpp"
 #include "mapfbench/online_planner.hpp"
 #include "mapfbench/validator.hpp"
 #include "planners/fhhf/conflict_detector.hpp"
@@ -40,9 +42,19 @@ class FhhfPlanner final : public OnlinePlanner {
   enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kMerge, kNumStages };
 
   StageContext context();
-  void update_priorities();
+  // The stages of one step, in the paper's order.
+  void plan_individually(const StageContext& ctx);        // ①
+  void commit_conflict_free(const StageContext& ctx);     // ②
+  void replan_around_committed(const StageContext& ctx);  // ②, one round
+  void group_conflicting(const StageContext& ctx);        // ③
+  void resolve_groups(const StageContext& ctx);           // ④
+  bool relieve_congestion(const StageContext& ctx);       // ⑤; false: gave up
+  void execute_first_step(bool fallback);                 // ⑥
+  void record_stage_times(const std::array<double, kNumStages>& ms);
+
   void commit(int agent);
   void rebuild_committed();
+  bool fits_committed(std::span<const int> group) const;
   bool progresses(const StageContext& ctx, int agent, std::span<const int32_t> path) const;
   bool solve_group(const StageContext& ctx, std::span<const int> group, bool require_progress);
   bool resolve_failed_group(const StageContext& ctx, std::vector<int>& group);
@@ -70,13 +82,13 @@ class FhhfPlanner final : public OnlinePlanner {
   Config next_;
   int t_ = 0;
   std::optional<DistanceOracle> dist_;
-  std::optional<baselines::PibtKernel> kernel_;  // the fallback's
+  std::optional<kernels::PibtKernel> kernel_;  // the fallback's
   std::optional<TransitionChecker> checker_;
-  std::vector<double> priority_;
+  kernels::PibtPriorities priorities_;
 
   // Per-step buffers, reused.
   PathTable paths_;
-  ReservationTable committed_table_;
+  kernels::HorizonReservationTable committed_table_;
   std::vector<uint8_t> committed_;
   ConflictSet conflicts_;
   std::vector<std::pair<int, int>> pairs_;
