@@ -74,10 +74,12 @@ target_compile_definitions(mapfbench_harness PRIVATE
 add_dependencies(mapfbench_harness mapfbench_git_rev)
 
 # Components: every folder under baselines/ and planners/ (found by a glob, so a new planner in
-# a new folder needs no edit here) is an OBJECT library that links the framework and the kernels
-# only; its static registrars always link.
+# a new folder needs no edit here), and schedulers/ (lifelong MAPF's task schedulers), is an
+# OBJECT library that links the framework and the kernels only; its static registrars always
+# link.
 file(GLOB MAPFBENCH_COMPONENT_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/baselines/* ${CMAKE_CURRENT_SOURCE_DIR}/planners/*)
+     ${CMAKE_CURRENT_SOURCE_DIR}/baselines/* ${CMAKE_CURRENT_SOURCE_DIR}/planners/*
+     ${CMAKE_CURRENT_SOURCE_DIR}/schedulers)
 list(SORT MAPFBENCH_COMPONENT_DIRS)
 foreach(dir ${MAPFBENCH_COMPONENT_DIRS})
   if(IS_DIRECTORY ${dir})

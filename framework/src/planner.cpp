@@ -4,6 +4,7 @@
 #include <exception>
 #include <optional>
 
+#include "mapfbench/error.hpp"
 #include "mapfbench/metrics.hpp"
 #include "mapfbench/online_planner.hpp"
 
@@ -27,6 +28,10 @@ Capabilities OnlinePlanner::capabilities() const {
   Capabilities c;
   c.online = true;
   return c;
+}
+
+void OnlinePlanner::set_goals(std::span<const int32_t> /*goals*/) {
+  throw Error("this planner does not accept goal changes between steps (lifelong MAPF)");
 }
 
 PlanResult OnlinePlanner::solve(const Instance& instance, const Budget& budget, Observer& obs) {

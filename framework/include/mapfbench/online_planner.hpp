@@ -3,6 +3,9 @@
 // online planner, and a simulator or fleet can drive reset()/step() itself.
 #pragma once
 
+#include <cstdint>
+#include <span>
+
 #include "mapfbench/planner.hpp"
 #include "mapfbench/validator.hpp"
 
@@ -21,6 +24,10 @@ class OnlinePlanner : public Planner {
   virtual const Config& current() const = 0;
   // Every agent at its goal.
   virtual bool done() const = 0;
+  // Lifelong MAPF: the agents' goals from the next step on, one per agent (agents may share a
+  // goal). Called between steps, after reset(), with every agent's goal, changed or not; only
+  // planners whose capabilities() say goal_changes accept it (the default throws Error).
+  virtual void set_goals(std::span<const int32_t> goals);
   // Planner-specific statistics accumulated since reset().
   virtual Json stats() const { return Json::object(); }
   // The planner's own step limit (e.g. a max_steps parameter); the budget's cap also applies.

@@ -19,6 +19,7 @@ struct Capabilities {
   bool anytime = false;        // keeps improving until the deadline
   bool online = false;         // executes while it plans (an OnlinePlanner's default; see there)
   bool multithreaded = false;  // uses more than one thread when given them
+  bool goal_changes = false;   // an OnlinePlanner that accepts new goals between steps (lifelong)
 };
 
 struct PlanResult {
