@@ -12,6 +12,7 @@
 
 #include "fnv1a.hpp"
 #include "mapfbench/distance_table.hpp"
+#include "mapfbench/harness/lifelong_run.hpp"
 #include "mapfbench/metrics.hpp"
 #include "mapfbench/observer.hpp"
 #include "mapfbench/validator.hpp"
@@ -79,6 +80,8 @@ std::string make_run_id(const RunSpec& spec, const Json& resolved_params) {
   // Only when set, so the ids of runs without a step limit stay what they were.
   if (spec.step_time_limit_ms) key["step_time_limit_ms"] = *spec.step_time_limit_ms;
   if (!spec.budget_match.empty()) key["budget_match"] = spec.budget_match;
+  // Only for lifelong runs, so the ids of the others stay what they were.
+  if (spec.lifelong) key["lifelong"] = lifelong_identity(spec);
   return fmt::format("{:016x}", fnv1a(key.dump()));
 }
 
@@ -123,6 +126,7 @@ Json base_record(const RunSpec& spec, const std::string& run_id, const Json& par
 }  // namespace
 
 Json error_record(const RunSpec& spec, const std::string& run_id, const std::string& error) {
+  if (spec.lifelong) return lifelong_error_record(spec, run_id, error);
   Json r = base_record(spec, run_id, Json::object(), Json::object());
   r["error"] = error;
   return r;
@@ -219,6 +223,11 @@ Solution record_outcome(Json& r, TimedSolve& s, const Instance& instance, Distan
 }  // namespace
 
 RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance) {
+  if (spec.lifelong) {
+    RunOutcome out;
+    out.record = run_lifelong(spec).record;
+    return out;
+  }
   ResolvedPlanner rp = resolve_planner(spec);
   const std::string run_id = make_run_id(spec, rp.params);
   if (!instance)

@@ -20,6 +20,7 @@ class BalancedGreedy final : public IndividualPlanner {
     width_ = size_t(horizon + 1);
     cache_.assign(size_t(agents) * width_, -1);
     cache_t_.assign(size_t(agents), -2);
+    cache_goal_.assign(size_t(agents), -1);
   }
 
   bool plan(const StageContext& ctx, int agent, const SpaceTimeObstacles& obstacles,
@@ -28,15 +29,17 @@ class BalancedGreedy final : public IndividualPlanner {
     int32_t c = ctx.current[size_t(agent)];
     path[0] = c;
     int first = 1;
-    // A free plan is a pure function of (agent, cell, absolute time), so when the agent did
-    // execute the first step of its last free plan, that plan shifted by one is exactly what a
-    // fresh plan would give for H - 1 steps: only the last step is new. This makes stage 1 of a
-    // steady-state step O(1) per agent instead of H greedy steps with their distance queries.
+    // A free plan is a pure function of (agent, goal, cell, absolute time), so when the agent
+    // did execute the first step of its last free plan, toward the same goal, that plan shifted
+    // by one is exactly what a fresh plan would give for H - 1 steps: only the last step is new.
+    // This makes stage 1 of a steady-state step O(1) per agent instead of H greedy steps with
+    // their distance queries. (Goals change only in lifelong MAPF.)
     const bool cacheable =
         obstacles.empty() && cache_t_.size() > size_t(agent) && width_ == size_t(ctx.horizon + 1);
     if (cacheable) {
       int32_t* cached = cache_.data() + size_t(agent) * width_;
-      if (cache_t_[size_t(agent)] == ctx.t - 1 && cached[1] == c) {
+      if (cache_t_[size_t(agent)] == ctx.t - 1 && cached[1] == c &&
+          cache_goal_[size_t(agent)] == goal) {
         std::copy(cached + 1, cached + width_, path.begin());
         first = ctx.horizon;
         c = path[size_t(ctx.horizon - 1)];
@@ -52,6 +55,7 @@ class BalancedGreedy final : public IndividualPlanner {
     if (cacheable) {
       std::copy(path.begin(), path.end(), cache_.begin() + std::ptrdiff_t(size_t(agent) * width_));
       cache_t_[size_t(agent)] = ctx.t;
+      cache_goal_[size_t(agent)] = goal;
     }
     return true;
   }
@@ -103,6 +107,7 @@ class BalancedGreedy final : public IndividualPlanner {
   size_t width_ = 0;
   std::vector<int32_t> cache_;
   std::vector<int> cache_t_;
+  std::vector<int32_t> cache_goal_;
 
   // At most five entries: insertion sort by (distance, hash).
   template <size_t N>

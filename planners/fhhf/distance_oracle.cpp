@@ -179,7 +179,7 @@ int32_t DistanceOracle::get(int agent, int32_t cell) {
 }
 
 int64_t DistanceOracle::total_expansions() const {
-  int64_t sum = 0;
+  int64_t sum = retired_expansions_;
   for (const Search& s : searches_) sum += s.expanded;
   return sum;
 }

@@ -38,6 +38,16 @@ class DistanceOracle final : public Distances {
   int64_t expansions(int agent) const { return searches_[size_t(agent)].expanded; }
   int64_t total_expansions() const;
 
+  // Lifelong MAPF: the agent heads for `goal` from now on (called between steps, from one
+  // thread). Its search for the old goal is kept in a cache per goal cell (least recently used
+  // first out, bounded memory) and a cached search of the new goal is taken over, so a goal
+  // that comes back costs nothing; otherwise the agent's search starts afresh at its next query.
+  // Defined in distance_oracle_goals.cpp.
+  void set_goal(int agent, int32_t goal);
+  // Searches in the goal cache, and how often set_goal found one there.
+  size_t cached_goals() const;
+  int64_t goal_cache_hits() const;
+
  private:
   struct Slot {
     int32_t key;  // cell, -1: empty
@@ -79,6 +89,13 @@ class DistanceOracle final : public Distances {
   std::unique_ptr<Slot[]> slab_;
   Slot* slab_base_ = nullptr;
   size_t initial_slots_ = 0;
+
+  // Lifelong goal changes (distance_oracle_goals.cpp): the cache of searches by goal cell, and
+  // the expansions of searches no agent holds any more (so total_expansions stays the work
+  // done).
+  struct GoalCache;
+  std::shared_ptr<GoalCache> goal_cache_;
+  int64_t retired_expansions_ = 0;
 };
 
 }  // namespace mapfbench::fhhf

@@ -67,6 +67,7 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
 Capabilities FhhfPlanner::capabilities() const {
   Capabilities c = OnlinePlanner::capabilities();
   c.multithreaded = true;
+  c.goal_changes = true;
   return c;
 }
 
@@ -365,6 +366,7 @@ Json FhhfPlanner::stats() const {
   j["stage_ms_mean"] = stage_mean;
   j["stage_ms_max"] = stage_max;
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;
+  if (dist_ && dist_->goal_cache_hits() > 0) j["goal_cache_hits"] = dist_->goal_cache_hits();
   return j;
 }
 

@@ -33,6 +33,8 @@ class FhhfPlanner final : public OnlinePlanner {
   const Config& step(const Budget& budget) override;
   const Config& current() const override { return current_; }
   bool done() const override { return current_ == goals_; }
+  // Lifelong MAPF (fhhf_goals.cpp): new goals between steps.
+  void set_goals(std::span<const int32_t> goals) override;
   Json stats() const override;
   int max_steps() const override { return max_steps_; }
 

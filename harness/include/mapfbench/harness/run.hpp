@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "mapfbench/harness/lifelong_spec.hpp"
 #include "mapfbench/instance.hpp"
 #include "mapfbench/json.hpp"
 #include "mapfbench/planner.hpp"
@@ -39,6 +40,10 @@ struct RunSpec {
   std::optional<double> step_time_limit_ms;
   std::optional<std::string> matched_run_id;  // set when refine_budget_s came from another run
   std::string budget_match;                   // the matched label ("" when none), for run_id
+  // Set for a lifelong MAPF run (harness/lifelong_run.hpp): run_one then simulates it, and the
+  // scenario and agent count above are unused (the problem, or map_path with the generator,
+  // gives the instance).
+  std::optional<LifelongSpec> lifelong;
 };
 
 // A planner built from a spec: the object, and its fully resolved parameters.
@@ -63,7 +68,8 @@ struct RunOutcome {
 
 // Runs `spec`. Bad input (files, parameters) throws Error; everything after the instance is
 // loaded (planner exceptions, invalid solutions, timeouts) is recorded in the result instead.
-// `instance` may be given to reuse an already loaded instance.
+// `instance` may be given to reuse an already loaded instance. A lifelong spec is run by
+// run_lifelong (its record only; `instance` is unused).
 RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance = nullptr);
 
 // A record for a run that could not even start (bad input), with success=false and `error`.
