@@ -571,6 +571,25 @@ void add_agents_and_scenarios(SweepMap& m, const Where& w, const YAML::Node& ent
                      m.name));
 }
 
+// A lifelong sweep's map: agent counts as for any map, but no scenarios (the tasks are generated).
+void add_lifelong_agents(SweepMap& m, const Where& w, const YAML::Node& entry,
+                         const std::string& key, const MapDefaults& defaults) {
+  const YAML::Node empty(YAML::NodeType::Map);
+  if (entry.IsMap() && entry["scenarios"])
+    fail(w, entry["scenarios"],
+         "'scenarios' does not apply to a lifelong sweep: tasks come from 'lifelong.tasks'");
+  const YAML::Node own_agents =
+      entry.IsMap() ? YAML::Node(entry["agents"]) : YAML::Node(empty["none"]);
+  if (own_agents)
+    m.agents = int_values(w, own_agents, key + ".agents");
+  else if (!defaults.agents.empty())
+    m.agents = defaults.agents;
+  else
+    fail(w, entry,
+         fmt::format("map '{}' has no agent counts: give 'agents' at the top or in the map entry",
+                     m.name));
+}
+
 // ---- the top-level keys -----------------------------------------------------------------
 
 // One top-level key after layering: its value (undefined when no layer has it) and its file.
@@ -706,6 +725,18 @@ void parse_maps(const TopValue& maps, const TopLevel& top, SweepConfig& cfg) {
     defaults.agents = int_values(*agents.where, agents.node, "agents");
   if (const TopValue scen = top.get("scenarios"); scen)
     defaults.scenarios = ScenarioRule{*scen.where, scen.node};
+  if (cfg.lifelong) {
+    // Lifelong instances take their tasks from `lifelong`, never from scenarios.
+    if (const TopValue scen = top.get("scenarios"); scen)
+      fail(*scen.where, scen.node,
+           "'scenarios' does not apply to a lifelong sweep: tasks come from 'lifelong.tasks' "
+           "(or the problems' task files)");
+    if (!maps) {
+      if (cfg.lifelong->problems.empty())
+        top.fail_missing("a lifelong sweep needs 'lifelong.problems' or 'maps' to run on");
+      return;
+    }
+  }
   if (!maps) top.fail_missing("missing key 'maps' (a list of maps)");
   const Where& w = *maps.where;
   require_list(w, maps.node, "maps");
@@ -720,10 +751,88 @@ void parse_maps(const TopValue& maps, const TopLevel& top, SweepConfig& cfg) {
              fmt::format("map '{}' appears twice (also at {}); give one a 'name'", m.name,
                          it->second));
       names[m.name] = m.where;
-      add_agents_and_scenarios(m, w, n, key, defaults);
+      if (cfg.lifelong)
+        add_lifelong_agents(m, w, n, key, defaults);
+      else
+        add_agents_and_scenarios(m, w, n, key, defaults);
       cfg.maps.push_back(std::move(m));
     }
   }
+}
+
+// `lifelong.problems[i]`: a path or glob, or {path, agents}.
+void add_lifelong_problems(const Where& w, const YAML::Node& list, SweepLifelong& l) {
+  require_list(w, list, "lifelong.problems");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node n = list[i];
+    const std::string key = fmt::format("lifelong.problems[{}]", i);
+    std::vector<int> agents;
+    if (n.IsMap()) {
+      check_keys(w, n, "'" + key + "'", {"path", "agents"});
+      if (!n["path"]) fail(w, n, fmt::format("'{}' needs 'path' (a problem file or glob)", key));
+      if (n["agents"]) agents = int_values(w, n["agents"], key + ".agents");
+    } else if (!n.IsScalar()) {
+      type_fail(w, n, key, "a problem file, a glob or {path, agents}");
+    }
+    // A copy, never `path = n["path"]`: assigning a yaml-cpp node writes through to `n`.
+    const YAML::Node path = n.IsMap() ? YAML::Node(n["path"]) : n;
+    const std::string pattern = expand_path(w, path, key, as_string(w, path, key));
+    for (const auto& f : match_files(w, path, key, pattern))
+      l.problems.push_back(SweepProblem{f, agents, at(w, n)});
+  }
+}
+
+// `lifelong.tasks: {seeds, errands, count, reveal}`: random tasks on the sweep's maps.
+void lifelong_tasks(const Where& w, const YAML::Node& n, SweepLifelong& l) {
+  require_map(w, n, "lifelong.tasks");
+  check_keys(w, n, "'lifelong.tasks'", {"seeds", "errands", "count", "reveal"});
+  if (n["seeds"]) l.tasks_seeds = seeds_of(w, n["seeds"]);
+  if (n["errands"]) l.errands = as_positive_int(w, n["errands"], "lifelong.tasks.errands");
+  if (n["count"]) {
+    const long long c = as_int(w, n["count"], "lifelong.tasks.count");
+    if (c < 0 || c > std::numeric_limits<int>::max())
+      type_fail(w, n["count"], "lifelong.tasks.count", "an int >= 0 (0: 10 x agents)");
+    l.tasks = int(c);
+  }
+  if (n["reveal"]) {
+    l.reveal = as_float(w, n["reveal"], "lifelong.tasks.reveal");
+    if (!(l.reveal > 0) || !std::isfinite(l.reveal))
+      type_fail(w, n["reveal"], "lifelong.tasks.reveal", "a positive number");
+  }
+}
+
+// `lifelong: {steps, scheduler, problems, tasks}` (docs/lifelong.md).
+void parse_lifelong(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (!v) return;
+  const Where& w = *v.where;
+  const YAML::Node n = require_map(w, v.node, "lifelong");
+  check_keys(w, n, "'lifelong'", {"steps", "scheduler", "problems", "tasks"});
+  SweepLifelong l;
+  l.where = at(w, n);
+  if (!n["steps"]) fail(w, n, "'lifelong' needs 'steps' (the timesteps every run simulates)");
+  l.steps = as_positive_int(w, n["steps"], "lifelong.steps");
+  if (const YAML::Node s = n["scheduler"]) {
+    if (s.IsScalar()) {
+      l.scheduler = s.Scalar();
+    } else if (s.IsMap()) {
+      if (!s["name"]) fail(w, s, "'lifelong.scheduler' needs 'name' (a registered scheduler)");
+      l.scheduler = as_string(w, s["name"], "lifelong.scheduler.name");
+      std::vector<std::pair<std::string, YAML::Node>> flat;
+      flatten_yaml(s, "", flat);
+      for (auto& [k, value] : flat) {
+        if (k == "name") continue;
+        if (!value.IsScalar())
+          type_fail(w, value, "lifelong.scheduler." + k, "a scalar (schedulers are not swept)");
+        l.scheduler_param_sources.push_back(at(w, value));
+        l.scheduler_params.emplace_back(k, value);
+      }
+    } else {
+      type_fail(w, s, "lifelong.scheduler", "a scheduler name or {name: NAME, parameter: value}");
+    }
+  }
+  if (n["problems"]) add_lifelong_problems(w, n["problems"], l);
+  if (n["tasks"]) lifelong_tasks(w, n["tasks"], l);
+  cfg.lifelong = std::move(l);
 }
 
 using TopKeyParser = void (*)(const TopValue& value, const TopLevel& top, SweepConfig& cfg);
@@ -755,6 +864,7 @@ constexpr TopKey kTopKeys[] = {
     {"isolation", Pass::kSettings, parse_isolation},
     {"memory_limit_mb", Pass::kSettings, parse_memory_limit},
     {"planners", Pass::kPlanners, parse_planners},
+    {"lifelong", Pass::kSettings, parse_lifelong},
 };
 
 const std::vector<std::string>& top_key_names() {

@@ -35,8 +35,10 @@ Json failure_record(const SweepRun& run, const SweepVariant& variant, const std:
 Json run_in_process(const SweepRun& run, const SweepVariant& variant,
                     std::shared_ptr<const Instance>& cache) {
   try {
-    if (!cache || cache->map_path != run.spec.map_path || cache->scen_path != run.spec.scen_path ||
-        cache->num_agents() != run.spec.agents)
+    // A lifelong run loads its own instance (run_one hands it to run_lifelong).
+    if (!run.spec.lifelong &&
+        (!cache || cache->map_path != run.spec.map_path || cache->scen_path != run.spec.scen_path ||
+         cache->num_agents() != run.spec.agents))
       cache = std::make_shared<const Instance>(
           Instance::load(run.spec.map_path, run.spec.scen_path, run.spec.agents));
     RunOutcome out = run_one(run.spec, cache);

@@ -10,6 +10,7 @@
 
 #include "fnv1a.hpp"
 #include "mapfbench/error.hpp"
+#include "mapfbench/online_planner.hpp"
 
 namespace mapfbench {
 
@@ -64,6 +65,12 @@ void resolve_variant(const SweepConfig& cfg, const SweepPlannerEntry& e, SweepVa
     ResolvedPlanner rp = resolve_planner(spec);
     v.resolved = rp.params;
     v.components = rp.components;
+    if (cfg.lifelong && !(dynamic_cast<OnlinePlanner*>(rp.planner.get()) &&
+                          rp.planner->capabilities().goal_changes))
+      throw Error(fmt::format(
+          "planner '{}' cannot run lifelong MAPF: it is not an online planner that accepts new "
+          "goals between steps",
+          e.planner));
   } catch (const Error& err) {
     const std::string msg = err.what();
     // Parameter errors already start with the parameter's own file:line.
@@ -258,6 +265,84 @@ void append_units(Expansion& x, std::vector<std::vector<SweepRun>>& units) {
   }
 }
 
+// One lifelong instance of the sweep: a problem at an agent count, or random tasks on a map.
+struct LifelongInstanceSpec {
+  LifelongSpec spec;
+  std::string map_path;  // generated instances only
+  std::string name;      // the problem's stem, or the map's name
+};
+
+// The lifelong runs: every instance x seed x planner variant, each run its own unit.
+void expand_lifelong(Expansion& x) {
+  const SweepLifelong& l = *x.cfg.lifelong;
+  for (const auto& e : x.cfg.planners)
+    if (!e.budget_match.empty())
+      throw Error(fmt::format("{}: planners[{}] ('{}'): matched budgets do not apply to a "
+                              "lifelong sweep",
+                              e.where, e.index, e.label));
+  std::vector<LifelongInstanceSpec> instances;
+  auto base = [&] {
+    LifelongSpec s;
+    s.steps = l.steps;
+    s.scheduler = l.scheduler;
+    s.scheduler_params = l.scheduler_params;
+    s.scheduler_param_sources = l.scheduler_param_sources;
+    return s;
+  };
+  for (const auto& p : l.problems)
+    for (int agents : p.agents.empty() ? std::vector<int>{0} : p.agents) {
+      LifelongInstanceSpec i{base(), "", fs::path(p.path).stem().string()};
+      i.spec.problem = p.path;
+      i.spec.agents = agents;
+      instances.push_back(std::move(i));
+    }
+  for (const auto& m : x.cfg.maps)
+    for (int agents : m.agents)
+      for (uint64_t seed : l.tasks_seeds) {
+        const std::string path =
+            m.generate ? (x.out / m.path).lexically_normal().string() : m.path;
+        LifelongInstanceSpec i{base(), path, m.name};
+        i.spec.generator = LifelongGeneratorSpec{agents, seed, l.errands, l.tasks, l.reveal};
+        instances.push_back(std::move(i));
+      }
+  for (const auto& inst : instances)
+    for (uint64_t seed : x.cfg.seeds) {
+      std::vector<std::vector<SweepRun>> units;
+      for (const auto& e : x.cfg.planners)
+        for (size_t vi : x.by_entry[size_t(e.index)]) {
+          const SweepVariant& v = x.plan.variants[vi];
+          SweepRun r;
+          r.spec.planner = e.planner;
+          r.spec.label = v.label;
+          r.spec.params = v.params;
+          r.spec.param_sources = v.sources;
+          r.spec.map_path = inst.map_path;
+          r.spec.agents = inst.spec.problem.empty() ? inst.spec.generator.agents : inst.spec.agents;
+          r.spec.seed = seed;
+          r.spec.threads = e.threads.value_or(x.cfg.threads);
+          r.spec.time_limit_s = e.time_limit_s.value_or(x.cfg.time_limit_s);
+          r.spec.step_time_limit_ms =
+              e.step_time_limit_ms ? e.step_time_limit_ms : x.cfg.step_time_limit_ms;
+          r.spec.lifelong = inst.spec;
+          r.map_name = inst.name;
+          r.horizon = v.horizon;
+          r.entry = v.entry;
+          r.variant = vi;
+          try {
+            r.run_id = make_run_id(r.spec, v.resolved);
+          } catch (const Error& err) {
+            // The scheduler's parameter errors already name their line; a bad name does not.
+            const std::string msg = err.what();
+            const std::string file = l.where.substr(0, l.where.rfind(':'));
+            if (msg.rfind(file + ":", 0) == 0) throw;
+            throw Error(fmt::format("{}: {}", l.where, msg));
+          }
+          units.push_back({std::move(r)});
+        }
+      append_units(x, units);
+    }
+}
+
 }  // namespace
 
 SweepPlan expand_sweep(const SweepConfig& cfg, const std::string& out_dir) {
@@ -265,6 +350,12 @@ SweepPlan expand_sweep(const SweepConfig& cfg, const std::string& out_dir) {
   add_variants(x);
   check_variant_labels(x);
   x.out = fs::absolute(out_dir.empty() ? fs::path(".") : fs::path(out_dir));
+  if (cfg.lifelong) {
+    expand_lifelong(x);
+    if (x.plan.runs.empty()) throw Error(cfg.source + ": the sweep expands to no runs");
+    x.plan.digest = fmt::format("{:016x}", x.digest);
+    return std::move(x.plan);
+  }
   for (const auto& m : cfg.maps)
     for (int agents : m.agents)
       for (const auto& s : m.scenarios)
@@ -299,6 +390,16 @@ std::string describe_run(const SweepPlan& plan, const SweepRun& run) {
                         m.horizon ? fmt::format(" H={}", *m.horizon) : "", run.spec.time_limit_s);
   } else {
     limit = fmt::format("limit={}s", run.spec.time_limit_s);
+  }
+  if (run.spec.lifelong) {
+    const LifelongSpec& l = *run.spec.lifelong;
+    const std::string tasks =
+        l.problem.empty() ? fmt::format("tasks_seed={}", l.generator.seed) : "lorr";
+    return fmt::format("{}  {:<22} {:<24} {:<28} N={:<5} seed={:<3} H={:<3} threads={} T={} {}",
+                       run.run_id, run.spec.label, run.map_name, tasks,
+                       run.spec.agents > 0 ? std::to_string(run.spec.agents) : "team",
+                       run.spec.seed, run.horizon ? std::to_string(*run.horizon) : "-",
+                       run.spec.threads, l.steps, limit);
   }
   return fmt::format("{}  {:<22} {:<24} {:<28} N={:<5} seed={:<3} H={:<3} threads={} {}",
                      run.run_id, run.spec.label, run.map_name,

@@ -26,6 +26,10 @@ const std::map<std::string, size_t> kRuns = {
     {"ablations/ablation-resolver.yaml", 120},
     {"ablations/ablation-congestion.yaml", 120},
     {"suite/movingai-all.yaml", 3600},
+    // LORR_DIR is the tests' own tiny problem folder here (one problem).
+    {"lifelong/lorr.yaml", 3},
+    {"lifelong/warehouse.yaml", 9},
+    {"lifelong/quick.yaml", 18},
 };
 
 bool registered(const std::string& name) { return Registry<Planner>::instance().contains(name); }
@@ -34,6 +38,7 @@ TEST(SweepConfigs, ShippedConfigsParseAndExpandToTheirCounts) {
   const std::string bench = bench_dir();
   if (bench.empty()) GTEST_SKIP() << "no MAPF_BENCH_DIR (the paper configs need the benchmark)";
   ScopedEnv env("MAPF_BENCH_DIR", bench);
+  ScopedEnv lorr("LORR_DIR", data_path("lifelong"));
   const fs::path configs = fs::path(MAPFBENCH_SOURCE_DIR) / "configs";
   size_t seen = 0;
   for (const auto& e : fs::recursive_directory_iterator(configs)) {

@@ -62,6 +62,30 @@ struct SweepPlannerEntry {
   int index = 0;  // position in `planners`
 };
 
+// One League of Robot Runners problem of a lifelong sweep, with the agent counts to run it at
+// (empty: its teamSize).
+struct SweepProblem {
+  std::string path;  // absolute
+  std::vector<int> agents;
+  std::string where;  // "file:line"
+};
+
+// The `lifelong:` section (docs/lifelong.md): every run of the sweep simulates `steps` steps of
+// lifelong MAPF, on the problems listed here and on random tasks on the sweep's maps (one
+// instance per map x agent count x tasks seed).
+struct SweepLifelong {
+  int steps = 0;
+  std::string scheduler = "greedy";
+  std::vector<std::pair<std::string, YAML::Node>> scheduler_params;  // flat dotted, not swept
+  std::vector<std::string> scheduler_param_sources;                  // "file:line" of each
+  std::vector<SweepProblem> problems;
+  std::vector<uint64_t> tasks_seeds{0};
+  int errands = 1;
+  int tasks = 0;  // 0: 10 x agents
+  double reveal = 1.5;
+  std::string where;
+};
+
 struct SweepConfig {
   std::string source;                 // absolute path of the top file
   std::vector<std::string> includes;  // every file read, in include order (top file last)
@@ -75,6 +99,7 @@ struct SweepConfig {
   std::string isolation = "none";  // none | process
   int memory_limit_mb = 0;         // process isolation only; 0 = unlimited
   std::vector<SweepPlannerEntry> planners;
+  std::optional<SweepLifelong> lifelong;  // set: a lifelong sweep (maps then need no scenarios)
   YAML::Node merged;  // the layered top-level map (includes applied), for the snapshot
 };
 

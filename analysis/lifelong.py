@@ -1,0 +1,222 @@
+"""Lifelong MAPF results: throughput tables and throughput-against-team-size figures.
+
+Reads the JSONL records of `mapfbench lifelong` and of lifelong sweeps (records with
+"mode": "lifelong"; others are ignored), groups them by instance (the LoRR problem, or the map
+the tasks were generated on), team size and planner label, and reports medians over the runs of
+a group (seeds, repeats), with n stated.
+
+    python3 analysis/lifelong.py table RESULTS...            # markdown, one row per group
+    python3 analysis/lifelong.py table RESULTS... --wide     # one row per instance and N
+    python3 analysis/lifelong.py figure RESULTS... --out throughput.png
+
+RESULTS are sweep output folders (their results.jsonl) or .jsonl files. Standard library only,
+except the figure, which needs matplotlib.
+"""
+
+import argparse
+import json
+import os
+import statistics
+import sys
+
+RESULTS_FILE = "results.jsonl"
+
+
+class LifelongError(Exception):
+    """Bad input; the message names the file (and line)."""
+
+
+def _path_of(path):
+    if os.path.isdir(path):
+        candidate = os.path.join(path, RESULTS_FILE)
+        if not os.path.isfile(candidate):
+            raise LifelongError("%s: directory has no %s" % (path, RESULTS_FILE))
+        return candidate
+    if os.path.isfile(path):
+        return path
+    raise LifelongError("%s: no such file or directory" % path)
+
+
+def load(paths):
+    """Every lifelong record of the given folders or files. A torn last line (a killed sweep) is
+    skipped with a warning; a bad line anywhere else is an error naming it."""
+    records = []
+    for p in paths:
+        path = _path_of(p)
+        with open(path, "r", encoding="utf-8") as f:
+            lines = f.read().split("\n")
+        while lines and not lines[-1].strip():
+            lines.pop()
+        for i, line in enumerate(lines):
+            if not line.strip():
+                continue
+            try:
+                r = json.loads(line)
+            except ValueError:
+                if i == len(lines) - 1:
+                    print("warning: %s:%d: torn last line skipped" % (path, i + 1), file=sys.stderr)
+                    continue
+                raise LifelongError("%s:%d: not a JSON record" % (path, i + 1))
+            if isinstance(r, dict) and r.get("mode") == "lifelong":
+                r["_where"] = "%s:%d" % (path, i + 1)
+                records.append(r)
+    return records
+
+
+def instance_of(r):
+    """The LoRR problem's name, or the map's name for generated tasks."""
+    problem = r.get("problem")
+    if problem:
+        base = os.path.basename(problem)
+        return base[:-5] if base.endswith(".json") else base
+    return r.get("map_name") or "unknown"
+
+
+def _median(values):
+    values = [v for v in values if isinstance(v, (int, float)) and not isinstance(v, bool)]
+    return statistics.median(values) if values else None
+
+
+def summarize(records):
+    """One row per (instance, agents, label): medians over the group's runs."""
+    groups = {}
+    for r in records:
+        key = (instance_of(r), r.get("agents"), r.get("label") or r.get("planner"))
+        groups.setdefault(key, []).append(r)
+    rows = []
+    for (inst, agents, label), rs in sorted(groups.items(), key=lambda kv: (kv[0][0], kv[0][1] or 0, kv[0][2])):
+        ok = [r for r in rs if r.get("success")]
+        rows.append({
+            "instance": inst,
+            "agents": agents,
+            "label": label,
+            "n": len(rs),
+            "ok": len(ok),
+            "steps": _median([r.get("steps") for r in rs]),
+            "throughput": _median([r.get("throughput") for r in ok]),
+            "tasks_finished": _median([r.get("tasks_finished") for r in ok]),
+            "step_ms_p50": _median([r.get("step_ms_p50") for r in ok]),
+            "step_ms_p99": _median([r.get("step_ms_p99") for r in ok]),
+            "step_ms_max": _median([r.get("step_ms_max") for r in ok]),
+            "step_overruns": _median([r.get("step_overruns") for r in ok]),
+            "step_time_limit_ms": rs[0].get("step_time_limit_ms"),
+        })
+    return rows
+
+
+def _fmt(v, digits=None):
+    """None as a dash; with `digits`, fixed decimals; else an integer unless it has a fraction
+    (a median of two counts)."""
+    if v is None:
+        return "–"
+    if digits is not None:
+        return "%.*f" % (digits, v)
+    if isinstance(v, float) and not v.is_integer():
+        return "%.1f" % v
+    return "%d" % v
+
+
+def table(rows):
+    out = ["| instance | N | planner | n (ok) | throughput | tasks | step p50 ms | step p99 ms "
+           "| step max ms | overruns |",
+           "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        out.append("| %s | %s | %s | %d (%d) | %s | %s | %s | %s | %s | %s |" % (
+            r["instance"], _fmt(r["agents"]), r["label"], r["n"], r["ok"],
+            _fmt(r["throughput"], 3), _fmt(r["tasks_finished"]), _fmt(r["step_ms_p50"], 2),
+            _fmt(r["step_ms_p99"], 2), _fmt(r["step_ms_max"], 2), _fmt(r["step_overruns"])))
+    return "\n".join(out)
+
+
+def wide_table(rows):
+    """One row per (instance, N); per planner 'throughput (p99 ms)'; the best throughput bold."""
+    labels = sorted({r["label"] for r in rows})
+    cells = {}
+    for r in rows:
+        cells[(r["instance"], r["agents"], r["label"])] = r
+    keys = sorted({(r["instance"], r["agents"]) for r in rows}, key=lambda k: (k[0], k[1] or 0))
+    out = ["| instance | N | " + " | ".join(labels) + " |",
+           "|---|---:|" + "---:|" * len(labels)]
+    for inst, agents in keys:
+        present = [cells.get((inst, agents, l)) for l in labels]
+        best = max([c["throughput"] for c in present if c and c["throughput"] is not None],
+                   default=None)
+        parts = []
+        for c in present:
+            if not c or c["throughput"] is None:
+                parts.append("–")
+                continue
+            text = "%s (%s)" % (_fmt(c["throughput"], 3), _fmt(c["step_ms_p99"], 1))
+            parts.append("**%s**" % text if c["throughput"] == best else text)
+        out.append("| %s | %s | %s |" % (inst, _fmt(agents), " | ".join(parts)))
+    return "\n".join(out)
+
+
+def figure(rows, out_path):
+    """Throughput (top) and step p99 (bottom) against N, one column per instance."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise LifelongError("the figure needs matplotlib (Debian: python3-matplotlib)")
+    instances = sorted({r["instance"] for r in rows})
+    labels = sorted({r["label"] for r in rows})
+    fig, axes = plt.subplots(2, len(instances), figsize=(4.2 * len(instances), 6.4), squeeze=False)
+    for col, inst in enumerate(instances):
+        for label in labels:
+            pts = sorted((r["agents"], r) for r in rows
+                         if r["instance"] == inst and r["label"] == label
+                         and r["throughput"] is not None)
+            if not pts:
+                continue
+            n = min(r["ok"] for _, r in pts)
+            xs = [a for a, _ in pts]
+            axes[0][col].plot(xs, [r["throughput"] for _, r in pts], marker="o",
+                              label="%s (n=%d)" % (label, n))
+            axes[1][col].plot(xs, [r["step_ms_p99"] for _, r in pts], marker="o", label=label)
+        axes[0][col].set_title(inst)
+        axes[0][col].set_ylabel("throughput (tasks / step)")
+        axes[1][col].set_ylabel("step p99 (ms)")
+        axes[1][col].set_yscale("log")
+        for ax in axes[:, col]:
+            ax.set_xlabel("agents N")
+            ax.grid(True, alpha=0.3)
+        axes[0][col].legend(fontsize=8)
+        limit = next((r["step_time_limit_ms"] for r in rows
+                      if r["instance"] == inst and r["step_time_limit_ms"]), None)
+        if limit:
+            axes[1][col].axhline(limit, color="grey", linestyle="--", linewidth=1)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=120)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="command", required=True)
+    t = sub.add_parser("table", help="markdown table of medians")
+    t.add_argument("results", nargs="+")
+    t.add_argument("--wide", action="store_true", help="one row per instance and N")
+    f = sub.add_parser("figure", help="throughput and step p99 against N")
+    f.add_argument("results", nargs="+")
+    f.add_argument("--out", required=True, help="image file (.png, .pdf, .svg)")
+    args = ap.parse_args(argv)
+    try:
+        records = load(args.results)
+        if not records:
+            raise LifelongError("no lifelong records in %s" % ", ".join(args.results))
+        rows = summarize(records)
+        if args.command == "table":
+            print(wide_table(rows) if args.wide else table(rows))
+        else:
+            figure(rows, args.out)
+            print("wrote %s" % args.out)
+    except LifelongError as e:
+        print("error: %s" % e, file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,103 @@
+"""analysis/lifelong.py: grouping, medians over runs, both tables, the figure, bad input."""
+
+import contextlib
+import io
+import json
+import os
+import tempfile
+import unittest
+
+import tests.analysis  # noqa: F401  (puts analysis/ on the path)
+import lifelong
+
+
+def record(label, agents, throughput, p99, seed=0, problem=None, map_name="wh", success=True):
+    return {"run_id": "%s-%d-%d" % (label, agents, seed), "mode": "lifelong", "planner": label,
+            "label": label, "problem": problem, "map_name": map_name, "agents": agents,
+            "seed": seed, "success": success, "valid": success,
+            "status": "completed" if success else "timeout", "steps": 100,
+            "throughput": throughput, "tasks_finished": int(throughput * 100),
+            "step_ms_p50": p99 / 2, "step_ms_p99": p99, "step_ms_max": p99 * 2,
+            "step_overruns": 0, "step_time_limit_ms": 100.0}
+
+
+class Lifelong(unittest.TestCase):
+    def write(self, records, extra_lines=()):
+        d = tempfile.mkdtemp()
+        path = os.path.join(d, "results.jsonl")
+        with open(path, "w", encoding="utf-8") as f:
+            for r in records:
+                f.write(json.dumps(r) + "\n")
+            for line in extra_lines:
+                f.write(line + "\n")
+        return d
+
+    def test_medians_per_group_and_only_lifelong_records(self):
+        recs = [record("fhhf", 200, 1.0, 10, seed=0), record("fhhf", 200, 2.0, 30, seed=1),
+                record("fhhf", 200, 9.0, 50, seed=2), record("pibt", 200, 0.5, 1),
+                record("pibt", 200, 0.7, 1, seed=1, success=False),
+                {"run_id": "x", "planner": "lacam", "agents": 3, "success": True,
+                 "valid": True}]
+        rows = lifelong.summarize(lifelong.load([self.write(recs)]))
+        self.assertEqual(len(rows), 2)
+        fhhf = rows[0]
+        self.assertEqual((fhhf["label"], fhhf["n"], fhhf["ok"]), ("fhhf", 3, 3))
+        self.assertEqual(fhhf["throughput"], 2.0)
+        self.assertEqual(fhhf["step_ms_p99"], 30)
+        pibt = rows[1]
+        # Failed runs count in n but not in the medians.
+        self.assertEqual((pibt["n"], pibt["ok"], pibt["throughput"]), (2, 1, 0.5))
+
+    def test_instances_are_problems_or_maps(self):
+        self.assertEqual(lifelong.instance_of(record("a", 1, 1, 1, problem="x/random-example_400.json")),
+                         "random-example_400")
+        self.assertEqual(lifelong.instance_of(record("a", 1, 1, 1)), "wh")
+
+    def test_tables(self):
+        d = self.write([record("fhhf", 200, 1.25, 10.5), record("pibt", 200, 1.0, 2.0),
+                        record("pibt", 1000, 3.0, 4.0)])
+        rows = lifelong.summarize(lifelong.load([d]))
+        long = lifelong.table(rows).splitlines()
+        self.assertEqual(long[2], "| wh | 200 | fhhf | 1 (1) | 1.250 | 125 | 5.25 | 10.50 | 21.00 | 0 |")
+        wide = lifelong.wide_table(rows).splitlines()
+        self.assertEqual(wide[0], "| instance | N | fhhf | pibt |")
+        self.assertEqual(wide[2], "| wh | 200 | **1.250 (10.5)** | 1.000 (2.0) |")
+        self.assertEqual(wide[3], "| wh | 1000 | – | **3.000 (4.0)** |")
+
+    def test_torn_last_line_is_skipped_a_bad_middle_line_is_an_error(self):
+        d = self.write([record("fhhf", 200, 1.0, 10)], extra_lines=['{"run_id": "tor'])
+        with contextlib.redirect_stderr(io.StringIO()) as err:
+            self.assertEqual(len(lifelong.load([d])), 1)
+        self.assertIn("torn last line skipped", err.getvalue())
+        d = self.write([record("fhhf", 200, 1.0, 10)], extra_lines=["garbage", "{}"])
+        with self.assertRaises(lifelong.LifelongError) as e:
+            lifelong.load([d])
+        self.assertIn("results.jsonl:2: not a JSON record", str(e.exception))
+
+    def test_cli(self):
+        d = self.write([record("fhhf", 200, 1.0, 10)])
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            self.assertEqual(lifelong.main(["table", d, "--wide"]), 0)
+        self.assertIn("| wh | 200 | **1.000 (10.0)** |", out.getvalue())
+        empty = self.write([])
+        with contextlib.redirect_stderr(io.StringIO()) as err:
+            self.assertEqual(lifelong.main(["table", empty]), 2)
+        self.assertIn("error: no lifelong records", err.getvalue())
+
+    def test_figure(self):
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            self.skipTest("matplotlib missing")
+        d = self.write([record("fhhf", 200, 1.0, 10), record("fhhf", 1000, 3.0, 20),
+                        record("pibt", 200, 0.9, 1), record("pibt", 1000, 2.0, 2)])
+        png = os.path.join(d, "t.png")
+        with contextlib.redirect_stdout(io.StringIO()):
+            self.assertEqual(lifelong.main(["figure", d, "--out", png]), 0)
+        with open(png, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+
+
+if __name__ == "__main__":
+    unittest.main()
