@@ -176,6 +176,41 @@ run 0 "$bin" validate "${gen[@]}" --solution "$tmp/gen.txt"
 [[ "$(cat "$tmp/out")" == "valid: agents=150 soc=$soc "* ]] || fail "validate disagrees with solve: $(cat "$tmp/out")"
 [[ ! -s "$tmp/err" ]] || fail "validate warned: $(cat "$tmp/err")"
 
+# --- lifelong: a LoRR problem and generated tasks, one JSON record, located errors -------------
+tiny=tests/data/lifelong/tiny.domain/tiny_4.json
+run 0 "$bin" lifelong --problem "$tiny" --planner fhhf --steps 60 --step-time-limit 1000 \
+  --output "$tmp/lifelong.txt" --events "$tmp/events.jsonl"
+[[ "$(json_field mode)" == "lifelong" ]] || fail "lifelong: mode is not lifelong"
+[[ "$(json_field status)" == "completed" && "$(json_field steps)" == "60" ]] ||
+  fail "lifelong: the tiny problem did not run 60 steps: $(cat "$tmp/out")"
+for k in throughput tasks_finished step_ms_p50 step_ms_p99 step_ms_max step_overruns notes; do
+  "$py" -c "import json,sys; r=json.loads(open(sys.argv[1]).read().splitlines()[-1]); sys.exit(0 if r.get(sys.argv[2]) is not None else 1)" \
+    "$tmp/out" "$k" || fail "lifelong: record lacks '$k'"
+done
+# What the model does not simulate is in the record, never dropped silently.
+grep -q '"delays: delayConfig' "$tmp/out" || fail "lifelong: the delay note is missing"
+# The executed solution in the LaCAM format: 61 configurations, and one event per finished errand.
+[[ "$(sed -n '/^solution=/,$p' "$tmp/lifelong.txt" | grep -c '^[0-9]*:')" == "61" ]] ||
+  fail "lifelong --output: not 61 configurations"
+[[ "$(wc -l <"$tmp/events.jsonl")" == "$(json_field errands_finished)" ]] ||
+  fail "lifelong --events: not one line per finished errand"
+run 0 "$bin" lifelong --map tests/data/corridor.map --agents 2 --tasks-seed 3 --planner pibt --steps 30
+[[ "$(json_field tasks_seed)" == "3" && "$(json_field agents)" == "2" ]] ||
+  fail "lifelong --map: tasks_seed/agents not recorded"
+mkdir -p "$tmp/lorr"
+cp -r tests/data/lifelong/tiny.domain "$tmp/lorr/"
+sed -i '4s/.*/1,2,x/' "$tmp/lorr/tiny.domain/tasks/tiny_12.tasks"
+expect_error "error: $tmp/lorr/tiny.domain/tasks/tiny_12.tasks:4: expected the errand cell as a linear index, got 'x'" \
+  "$bin" lifelong --problem "$tmp/lorr/tiny.domain/tiny_4.json" --planner pibt --steps 5
+# (The list of planners that do grows with the registry: only its start is fixed.)
+run 2 "$bin" lifelong --problem "$tiny" --planner lacam --steps 5
+[[ "$(cat "$tmp/err")" == "error: planner 'lacam' cannot run lifelong MAPF: it is not an online planner that accepts new goals between steps; planners that do: fhhf, pibt, "* ]] ||
+  fail "lifelong: unexpected refusal of lacam: $(cat "$tmp/err")"
+expect_error "error: lifelong: give --problem FILE.json, or --map FILE with --agents N" \
+  "$bin" lifelong --planner pibt --steps 5
+expect_error "error: lifelong: --map needs --agents N (the team size)" \
+  "$bin" lifelong --map tests/data/corridor.map --planner pibt --steps 5
+
 # --- --help on every subcommand ------------------------------------------------------------------
 # Every top-level subcommand (read from --help, so later ones are covered too) and the nested ones.
 run 0 "$bin" --help
