@@ -34,7 +34,8 @@ class GreedyScheduler final : public TaskScheduler {
       y_[k] = g.y(errands[0]);
       int32_t chain = 0;
       if (whole_task_)
-        for (size_t e = 1; e < errands.size(); ++e) chain += manhattan(g, errands[e - 1], errands[e]);
+        for (size_t e = 1; e < errands.size(); ++e)
+          chain += manhattan(g, errands[e - 1], errands[e]);
       chain_[k] = chain;
     }
     size_t left = m;

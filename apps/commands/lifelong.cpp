@@ -83,7 +83,7 @@ void write_events(const std::string& path, const LifelongOutcome& out) {
   if (!f) throw Error(path + ": cannot write events file");
   for (const auto& e : out.events) {
     const int32_t cell = inst.task(e.task % inst.num_tasks())[size_t(e.errand)];
-    f << Json{{"t", e.t},         {"agent", e.agent}, {"task", e.task},
+    f << Json{{"t", e.t},           {"agent", e.agent}, {"task", e.task},
               {"errand", e.errand}, {"x", g.x(cell)},   {"y", g.y(cell)}}
              .dump()
       << "\n";

@@ -34,8 +34,10 @@ class WindowedPlanner final : public OnlinePlanner {
  public:
   WindowedPlanner(Params& params, const Context& ctx)
       : seed_(ctx.seed),
-        window_(params.get<int>("window", 10, "planning window w: steps planned ahead, "
-                                "collisions beyond it ignored", at_least(1))),
+        window_(params.get<int>("window", 10,
+                                "planning window w: steps planned ahead, "
+                                "collisions beyond it ignored",
+                                at_least(1))),
         replan_every_(params.get<int>("replan_every", 5,
                                       "execution window h: steps executed between replannings "
                                       "(at most the window)",
@@ -49,9 +51,10 @@ class WindowedPlanner final : public OnlinePlanner {
         max_steps_(
             params.get<int>("max_steps", 100000, "step limit before giving up", at_least(1))) {
     if (replan_every_ > window_)
-      throw Error(fmt::format("planner 'windowed': replan_every ({}) must not exceed the window "
-                              "({}): steps beyond the window are not conflict-free",
-                              replan_every_, window_));
+      throw Error(
+          fmt::format("planner 'windowed': replan_every ({}) must not exceed the window "
+                      "({}): steps beyond the window are not conflict-free",
+                      replan_every_, window_));
   }
 
   Capabilities capabilities() const override {
@@ -94,7 +97,8 @@ class WindowedPlanner final : public OnlinePlanner {
     if (plan_age_ < 0 || plan_age_ >= replan_every_) replan(budget);
     const int n = int(current_.size());
     if (plan_age_ >= 0 && plan_age_ < window_) {
-      for (int a = 0; a < n; ++a) next_[size_t(a)] = plan_[size_t(a) * width_ + size_t(plan_age_) + 1];
+      for (int a = 0; a < n; ++a)
+        next_[size_t(a)] = plan_[size_t(a) * width_ + size_t(plan_age_) + 1];
       ++plan_age_;
     } else {
       pibt_step();

@@ -26,16 +26,18 @@ void LifelongInstance::validate() const {
   for (int i = 0; i < num_agents(); ++i) {
     const int32_t s = starts[size_t(i)];
     if (s < 0 || s >= g.size() || !g.passable(s))
-      throw Error(fmt::format("{}: agent {} starts on cell {}, which is not a passable cell of "
-                              "the map",
-                              src, i, s));
+      throw Error(
+          fmt::format("{}: agent {} starts on cell {}, which is not a passable cell of "
+                      "the map",
+                      src, i, s));
     if (owner[size_t(s)] >= 0)
-      throw Error(fmt::format("{}: agents {} and {} have the same start {}", src,
-                              owner[size_t(s)], i, cell_text(s)));
+      throw Error(fmt::format("{}: agents {} and {} have the same start {}", src, owner[size_t(s)],
+                              i, cell_text(s)));
     if (g.component(s) != comp)
-      throw Error(fmt::format("{}: agent {} starts at {}, which is not connected to agent 0's "
-                              "start",
-                              src, i, cell_text(s)));
+      throw Error(
+          fmt::format("{}: agent {} starts at {}, which is not connected to agent 0's "
+                      "start",
+                      src, i, cell_text(s)));
     owner[size_t(s)] = i;
   }
   for (int k = 0; k < num_tasks(); ++k) {
@@ -43,9 +45,10 @@ void LifelongInstance::validate() const {
     if (errs.empty()) throw Error(fmt::format("{}: task {} has no errand", src, k));
     for (const int32_t e : errs) {
       if (e < 0 || e >= g.size() || !g.passable(e))
-        throw Error(fmt::format("{}: task {} has errand cell {}, which is not a passable cell of "
-                                "the map",
-                                src, k, e));
+        throw Error(
+            fmt::format("{}: task {} has errand cell {}, which is not a passable cell of "
+                        "the map",
+                        src, k, e));
       if (g.component(e) != comp)
         throw Error(fmt::format("{}: task {} has errand {}, which the agents cannot reach", src, k,
                                 cell_text(e)));

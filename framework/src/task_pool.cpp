@@ -38,7 +38,8 @@ void TaskPool::assign(std::span<const TaskAssignment> assignments) {
   size_t checked = 0;
   for (const TaskAssignment& a : assignments) {
     if (a.agent < 0 || a.agent >= n)
-      error = fmt::format("scheduler: assigns agent {}, but there are agents 0..{}", a.agent, n - 1);
+      error =
+          fmt::format("scheduler: assigns agent {}, but there are agents 0..{}", a.agent, n - 1);
     else if (a.task < 0 || a.task >= int(open_.size()))
       error = fmt::format("scheduler: assigns open task #{} to agent {}, but {} tasks are open",
                           a.task, a.agent, open_.size());
@@ -48,8 +49,8 @@ void TaskPool::assign(std::span<const TaskAssignment> assignments) {
     else if (given_[size_t(a.agent)])
       error = fmt::format("scheduler: assigns agent {} two tasks at once", a.agent);
     else if (taken_[size_t(a.task)])
-      error = fmt::format("scheduler: assigns task {} to two agents at once",
-                          open_[size_t(a.task)].id);
+      error =
+          fmt::format("scheduler: assigns task {} to two agents at once", open_[size_t(a.task)].id);
     if (!error.empty()) break;
     given_[size_t(a.agent)] = 1;
     taken_[size_t(a.task)] = 1;

@@ -76,12 +76,13 @@ std::vector<DataLine> data_lines(const std::string& text) {
 
 // The count line, then `count` entries are announced.
 size_t read_count(const std::string& path, const std::vector<DataLine>& lines, const char* what) {
-  if (lines.empty()) throw Error(path, 1, std::string("empty file: expected the number of ") + what);
+  if (lines.empty())
+    throw Error(path, 1, std::string("empty file: expected the number of ") + what);
   long long n = 0;
   if (!parse_int(lines[0].text, n) || n < 0)
-    throw Error(path, lines[0].line,
-                fmt::format("expected the number of {} (an int >= 0), got '{}'", what,
-                            lines[0].text));
+    throw Error(
+        path, lines[0].line,
+        fmt::format("expected the number of {} (an int >= 0), got '{}'", what, lines[0].text));
   if (size_t(n) != lines.size() - 1)
     throw Error(path, lines.back().line,
                 fmt::format("the file announces {} {} but lists {}", n, what, lines.size() - 1));
@@ -154,8 +155,8 @@ LifelongInstance load_lorr_problem(const std::string& json_path, int agents) {
   auto string_key = [&](const char* key) {
     if (!j.contains(key)) throw fail(key, fmt::format("missing key '{}' (a file name)", key));
     if (!j[key].is_string())
-      throw fail(key, fmt::format("'{}' expects a file name (a string), got {}", key,
-                                  j[key].dump()));
+      throw fail(key,
+                 fmt::format("'{}' expects a file name (a string), got {}", key, j[key].dump()));
     const fs::path p = fs::path(json_path).parent_path() / j[key].get<std::string>();
     return p.lexically_normal().string();
   };
@@ -165,8 +166,8 @@ LifelongInstance load_lorr_problem(const std::string& json_path, int agents) {
   if (!j.contains("teamSize")) throw fail("teamSize", "missing key 'teamSize' (the agents)");
   if (!j["teamSize"].is_number_integer() || j["teamSize"].get<long long>() < 1 ||
       j["teamSize"].get<long long>() > 10000000)
-    throw fail("teamSize", fmt::format("'teamSize' expects an int >= 1, got {}",
-                                       j["teamSize"].dump()));
+    throw fail("teamSize",
+               fmt::format("'teamSize' expects an int >= 1, got {}", j["teamSize"].dump()));
   const int team_size = int(j["teamSize"].get<long long>());
   double reveal_factor = 1.0;  // the start kit's default
   if (j.contains("numTasksReveal")) {
@@ -193,8 +194,8 @@ LifelongInstance load_lorr_problem(const std::string& json_path, int agents) {
       if (agents > 0)
         throw Error(agent_path, lines[0].line,
                     fmt::format("{} agents requested, but the file lists {}", team, count));
-      throw fail("teamSize", fmt::format("'teamSize' is {}, but {} lists only {} agents",
-                                         team_size, agent_path, count));
+      throw fail("teamSize", fmt::format("'teamSize' is {}, but {} lists only {} agents", team_size,
+                                         agent_path, count));
     }
     std::vector<int> owner(size_t(g.size()), -1);
     for (int a = 0; a < team; ++a) {
@@ -230,15 +231,13 @@ LifelongInstance load_lorr_problem(const std::string& json_path, int agents) {
   const float product = float(reveal_factor) * float(team);  // as the start kit computes it
   inst.reveal = int(product);
   if (inst.reveal < 1)
-    throw fail("numTasksReveal",
-               fmt::format("numTasksReveal x agents = {} x {} reveals no task", reveal_factor,
-                           team));
+    throw fail("numTasksReveal", fmt::format("numTasksReveal x agents = {} x {} reveals no task",
+                                             reveal_factor, team));
 
   // What the model does not simulate, said once per run.
-  const int counter =
-      j.contains("agentCounter") && j["agentCounter"].is_number_integer()
-          ? int(j["agentCounter"].get<long long>())
-          : 10;
+  const int counter = j.contains("agentCounter") && j["agentCounter"].is_number_integer()
+                          ? int(j["agentCounter"].get<long long>())
+                          : 10;
   inst.notes.push_back(fmt::format(
       "action model: the start kit's rotation model (orientations; forward and turn actions of "
       "agentCounter={} ticks each) is not simulated: agents wait or move to a 4-neighbour, one "
@@ -263,37 +262,39 @@ LifelongInstance load_lorr_problem(const std::string& json_path, int agents) {
   if (j.contains("version") && j["version"] != "2026 LoRR")
     inst.notes.push_back(
         fmt::format("version {} read as the 2026 LoRR format", j["version"].dump()));
-  static const std::set<std::string> known = {
-      "mapFile", "agentFile",  "teamSize",  "taskFile",   "numTasksReveal",
-      "version", "agentCounter", "agentSize", "delayConfig"};
+  static const std::set<std::string> known = {"mapFile",      "agentFile",      "teamSize",
+                                              "taskFile",     "numTasksReveal", "version",
+                                              "agentCounter", "agentSize",      "delayConfig"};
   for (const auto& [k, v] : j.items())
-    if (!known.count(k)) inst.notes.push_back(fmt::format("key '{}' is not read (unknown to us)", k));
+    if (!known.count(k))
+      inst.notes.push_back(fmt::format("key '{}' is not read (unknown to us)", k));
   if (agents > 0 && agents != team_size)
-    inst.notes.push_back(fmt::format("agents: the first {} of the agents file (teamSize {})",
-                                     agents, team_size));
+    inst.notes.push_back(
+        fmt::format("agents: the first {} of the agents file (teamSize {})", agents, team_size));
   return inst;
 }
 
 LifelongInstance generate_lifelong(std::shared_ptr<const Grid> grid, const std::string& map_path,
                                    const LifelongGeneratorSpec& spec) {
   const Grid& g = *grid;
-  if (spec.agents < 1) throw Error(fmt::format("lifelong generator: agents must be >= 1, got {}",
-                                               spec.agents));
+  if (spec.agents < 1)
+    throw Error(fmt::format("lifelong generator: agents must be >= 1, got {}", spec.agents));
   if (spec.errands < 1)
-    throw Error(fmt::format("lifelong generator: errands per task must be >= 1, got {}",
-                            spec.errands));
+    throw Error(
+        fmt::format("lifelong generator: errands per task must be >= 1, got {}", spec.errands));
   if (spec.tasks < 0)
     throw Error(fmt::format("lifelong generator: tasks must be >= 0, got {}", spec.tasks));
   if (!(spec.reveal > 0) || !std::isfinite(spec.reveal))
-    throw Error(fmt::format("lifelong generator: reveal must be a number > 0, got {}",
-                            spec.reveal));
+    throw Error(
+        fmt::format("lifelong generator: reveal must be a number > 0, got {}", spec.reveal));
   std::vector<int32_t> cells;
   for (int32_t c = 0; c < g.size(); ++c)
     if (g.passable(c) && g.component(c) == g.largest_component()) cells.push_back(c);
   if (int64_t(cells.size()) < spec.agents)
-    throw Error(fmt::format("{}: {} agents do not fit: the largest connected component has {} "
-                            "cells",
-                            map_path, spec.agents, cells.size()));
+    throw Error(
+        fmt::format("{}: {} agents do not fit: the largest connected component has {} "
+                    "cells",
+                    map_path, spec.agents, cells.size()));
   LifelongInstance inst;
   inst.grid = grid;
   inst.map_path = map_path;
@@ -312,9 +313,10 @@ LifelongInstance generate_lifelong(std::shared_ptr<const Grid> grid, const std::
     inst.add_task(errands);
   }
   inst.reveal = std::max(1, int(std::floor(spec.reveal * double(spec.agents))));
-  inst.source = fmt::format("generated: map={} agents={} tasks_seed={} tasks={} errands={} reveal={}",
-                            fs::path(map_path).filename().string(), spec.agents, spec.seed, tasks,
-                            spec.errands, spec.reveal);
+  inst.source =
+      fmt::format("generated: map={} agents={} tasks_seed={} tasks={} errands={} reveal={}",
+                  fs::path(map_path).filename().string(), spec.agents, spec.seed, tasks,
+                  spec.errands, spec.reveal);
   inst.validate();
   return inst;
 }

@@ -177,16 +177,15 @@ Json lifelong_identity(const RunSpec& spec) {
 
 Json lifelong_error_record(const RunSpec& spec, const std::string& run_id,
                            const std::string& error) {
-  Json r = base_lifelong_record(spec, run_id, Json::object(), Json::object(), Json::object(),
-                                nullptr);
+  Json r =
+      base_lifelong_record(spec, run_id, Json::object(), Json::object(), Json::object(), nullptr);
   r["error"] = error;
   return r;
 }
 
 LifelongOutcome run_lifelong(const RunSpec& spec, std::shared_ptr<const LifelongInstance> inst) {
   const LifelongSpec& l = lifelong_of(spec);
-  if (l.steps < 1)
-    throw Error(fmt::format("a lifelong run needs steps >= 1, got {}", l.steps));
+  if (l.steps < 1) throw Error(fmt::format("a lifelong run needs steps >= 1, got {}", l.steps));
   ResolvedPlanner rp = resolve_planner(spec);
   auto* planner = dynamic_cast<OnlinePlanner*>(rp.planner.get());
   if (planner == nullptr || !rp.planner->capabilities().goal_changes)

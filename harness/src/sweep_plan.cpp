@@ -277,9 +277,10 @@ void expand_lifelong(Expansion& x) {
   const SweepLifelong& l = *x.cfg.lifelong;
   for (const auto& e : x.cfg.planners)
     if (!e.budget_match.empty())
-      throw Error(fmt::format("{}: planners[{}] ('{}'): matched budgets do not apply to a "
-                              "lifelong sweep",
-                              e.where, e.index, e.label));
+      throw Error(
+          fmt::format("{}: planners[{}] ('{}'): matched budgets do not apply to a "
+                      "lifelong sweep",
+                      e.where, e.index, e.label));
   std::vector<LifelongInstanceSpec> instances;
   auto base = [&] {
     LifelongSpec s;
@@ -299,8 +300,7 @@ void expand_lifelong(Expansion& x) {
   for (const auto& m : x.cfg.maps)
     for (int agents : m.agents)
       for (uint64_t seed : l.tasks_seeds) {
-        const std::string path =
-            m.generate ? (x.out / m.path).lexically_normal().string() : m.path;
+        const std::string path = m.generate ? (x.out / m.path).lexically_normal().string() : m.path;
         LifelongInstanceSpec i{base(), path, m.name};
         i.spec.generator = LifelongGeneratorSpec{agents, seed, l.errands, l.tasks, l.reveal};
         instances.push_back(std::move(i));

@@ -65,7 +65,9 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
   // Otherwise the next query starts a fresh search for the new goal in the agent's slab slice.
 }
 
-size_t DistanceOracle::cached_goals() const { return goal_cache_ ? goal_cache_->by_goal.size() : 0; }
+size_t DistanceOracle::cached_goals() const {
+  return goal_cache_ ? goal_cache_->by_goal.size() : 0;
+}
 
 int64_t DistanceOracle::goal_cache_hits() const { return goal_cache_ ? goal_cache_->hits : 0; }
 

@@ -27,7 +27,7 @@ TEST(LorrProblem, ReadsTheTinyProblem) {
   EXPECT_EQ(inst.num_tasks(), 12);
   EXPECT_EQ(std::vector<int32_t>(inst.task(2).begin(), inst.task(2).end()),
             (std::vector<int32_t>{8, 31, 46}));
-  EXPECT_EQ(inst.reveal, 6);  // numTasksReveal 1.5 x 4
+  EXPECT_EQ(inst.reveal, 6);            // numTasksReveal 1.5 x 4
   EXPECT_TRUE(inst.grid->passable(0));  // an 'E' cell
   EXPECT_EQ(fs::path(inst.map_path).filename(), "tiny-8-6.map");
   ASSERT_EQ(inst.notes.size(), 3u);
@@ -62,9 +62,7 @@ class LorrErrors : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  void put(const std::string& rel, const std::string& text) {
-    std::ofstream(dir_ / rel) << text;
-  }
+  void put(const std::string& rel, const std::string& text) { std::ofstream(dir_ / rel) << text; }
   std::string file(const std::string& rel) const { return (dir_ / rel).string(); }
   std::string error(int agents = 0) const {
     try {
@@ -114,7 +112,8 @@ TEST_F(LorrErrors, AgentsFile) {
   EXPECT_EQ(error(), file("agents/tiny_4.agents") +
                          ":2: expected the number of agents (an int >= 0), got 'many'");
   put("agents/tiny_4.agents", "# comment\n4\n0\n9\n16\n23\n");
-  EXPECT_EQ(error(), file("agents/tiny_4.agents") + ":4: start cell 9 (row 1, column 1) is blocked");
+  EXPECT_EQ(error(),
+            file("agents/tiny_4.agents") + ":4: start cell 9 (row 1, column 1) is blocked");
   put("agents/tiny_4.agents", "# comment\n4\n0\n48\n16\n23\n");
   EXPECT_EQ(error(), file("agents/tiny_4.agents") +
                          ":4: start cell 48 is outside the 8x6 map (cells 0..47)");
@@ -125,17 +124,20 @@ TEST_F(LorrErrors, AgentsFile) {
   EXPECT_EQ(error(), file("agents/tiny_4.agents") +
                          ":5: expected the start cell as a linear index, got 'x7'");
   put("agents/tiny_4.agents", "# comment\n4\n0\n7\n16\n23\n");
-  EXPECT_EQ(error(5), file("agents/tiny_4.agents") + ":2: 5 agents requested, but the file lists 4");
+  EXPECT_EQ(error(5),
+            file("agents/tiny_4.agents") + ":2: 5 agents requested, but the file lists 4");
 }
 
 TEST_F(LorrErrors, TasksFile) {
   put("tasks/tiny_12.tasks", "# c\n2\n3,4\n5,,6\n");
-  EXPECT_EQ(error(), file("tasks/tiny_12.tasks") +
-                         ":4: expected the errand cell as a linear index, got ''");
+  EXPECT_EQ(error(),
+            file("tasks/tiny_12.tasks") + ":4: expected the errand cell as a linear index, got ''");
   put("tasks/tiny_12.tasks", "# c\n2\n3,4\n5,6,\n");
-  EXPECT_EQ(error(), file("tasks/tiny_12.tasks") + ":4: a task line ends with ',' (an empty errand)");
+  EXPECT_EQ(error(),
+            file("tasks/tiny_12.tasks") + ":4: a task line ends with ',' (an empty errand)");
   put("tasks/tiny_12.tasks", "# c\n2\n3,4\n5,10\n");
-  EXPECT_EQ(error(), file("tasks/tiny_12.tasks") + ":4: errand cell 10 (row 1, column 2) is blocked");
+  EXPECT_EQ(error(),
+            file("tasks/tiny_12.tasks") + ":4: errand cell 10 (row 1, column 2) is blocked");
   put("tasks/tiny_12.tasks", "# c\n0\n");
   EXPECT_EQ(error(), file("tasks/tiny_12.tasks") + ":2: the file lists no tasks");
 }

@@ -33,7 +33,9 @@ class TestJumperPlanner final : public OnlinePlanner {
     cur_ = inst.starts;
     goals_ = inst.goals;
   }
-  void set_goals(std::span<const int32_t> goals) override { goals_.assign(goals.begin(), goals.end()); }
+  void set_goals(std::span<const int32_t> goals) override {
+    goals_.assign(goals.begin(), goals.end());
+  }
   const Config& step(const Budget&) override {
     cur_ = goals_;
     return cur_;
@@ -289,8 +291,8 @@ TEST(LifelongRun, BadSchedulerNamesAndParameters) {
     run_lifelong(spec);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("unknown scheduler 'nearest'; available: fcfs, greedy", 0),
-              0u)
+    EXPECT_EQ(
+        std::string(e.what()).rfind("unknown scheduler 'nearest'; available: fcfs, greedy", 0), 0u)
         << e.what();
   }
   spec.lifelong->scheduler = "greedy";

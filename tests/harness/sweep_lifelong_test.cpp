@@ -29,7 +29,9 @@ TEST(SweepLifelong, ExpandsProblemsAndGeneratedInstances) {
       "lifelong:\n"
       "  steps: 40\n"
       "  scheduler: {name: greedy, whole_task: true}\n"
-      "  problems: ['" + kProblem + "', {path: '" + kProblem + "', agents: [2, 5]}]\n"
+      "  problems: ['" +
+      kProblem + "', {path: '" + kProblem +
+      "', agents: [2, 5]}]\n"
       "  tasks: {seeds: [7, 8], errands: 2, reveal: 2}\n"
       "horizons: [3, 5]\n"
       "planners: [{planner: pibt}, {planner: fhhf}]\n");
@@ -83,23 +85,27 @@ TEST(SweepLifelong, Errors) {
   EXPECT_EQ(error_of("lifelong:\n  steps: 10\n  problems: ['" + kProblem +
                      "']\n  scheduler: nearest\n" + planners),
             "cfg.yaml:2: unknown scheduler 'nearest'; available: fcfs, greedy, test_double");
-  EXPECT_EQ(error_of("lifelong:\n  steps: 10\n  problems: ['" + kProblem +
-                     "']\nplanners:\n  - planner: pibt\n  - planner: fhhf\n    budget: {match: pibt}\n"),
-            "cfg.yaml:6: planners[1] ('fhhf'): matched budgets do not apply to a lifelong sweep");
-  EXPECT_EQ(error_of("lifelong: {steps: 10, tasks: {reveal: 0}}\nmaps: [tiny-10-10.map]\nagents: [2]\n" +
-                     planners),
-            "cfg.yaml:1: 'lifelong.tasks.reveal' expects a positive number, got '0'");
+  EXPECT_EQ(
+      error_of("lifelong:\n  steps: 10\n  problems: ['" + kProblem +
+               "']\nplanners:\n  - planner: pibt\n  - planner: fhhf\n    budget: {match: pibt}\n"),
+      "cfg.yaml:6: planners[1] ('fhhf'): matched budgets do not apply to a lifelong sweep");
+  EXPECT_EQ(
+      error_of("lifelong: {steps: 10, tasks: {reveal: 0}}\nmaps: [tiny-10-10.map]\nagents: [2]\n" +
+               planners),
+      "cfg.yaml:1: 'lifelong.tasks.reveal' expects a positive number, got '0'");
 }
 
 TEST(SweepLifelong, RunsAndResumes) {
   for (const char* isolation : {"none", "process"}) {
     SCOPED_TRACE(isolation);
-    const SweepConfig cfg = parse_cfg(
-        std::string("isolation: ") + isolation +
-        "\nmaps: [{generate: random, width: 12, height: 12, seed: 1}]\n"
-        "agents: [4]\n"
-        "lifelong: {steps: 30, problems: ['" + kProblem + "']}\n"
-        "planners: [{planner: pibt}, {planner: windowed}]\n");
+    const SweepConfig cfg =
+        parse_cfg(std::string("isolation: ") + isolation +
+                  "\nmaps: [{generate: random, width: 12, height: 12, seed: 1}]\n"
+                  "agents: [4]\n"
+                  "lifelong: {steps: 30, problems: ['" +
+                  kProblem +
+                  "']}\n"
+                  "planners: [{planner: pibt}, {planner: windowed}]\n");
     const std::string out = fresh_dir(std::string("sweep-lifelong-run-") + isolation);
     const SweepPlan plan = expand_sweep(cfg, out);
     ASSERT_EQ(plan.runs.size(), 4u);

@@ -9,7 +9,7 @@ namespace mapfbench {
 namespace {
 
 std::unique_ptr<TaskScheduler> make(const std::string& name,
-                                     std::vector<std::pair<std::string, std::string>> sets = {}) {
+                                    std::vector<std::pair<std::string, std::string>> sets = {}) {
   Params p;
   for (const auto& [k, v] : sets) p.set(k, v);
   auto s = Registry<TaskScheduler>::instance().create(name, p, Context{});

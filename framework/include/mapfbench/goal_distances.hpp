@@ -71,8 +71,8 @@ class GoalDistances final : public Distances {
     std::vector<int32_t> dist32;   // the same for maps too large for 16 bits
     std::vector<int32_t> layer;    // the cells at distance `depth` (the BFS frontier)
     int32_t depth = 0;
-    bool complete = false;  // the BFS ran out: unknown now means unreachable
-    int refs = 0;           // agents heading for `goal`
+    bool complete = false;               // the BFS ran out: unknown now means unreachable
+    int refs = 0;                        // agents heading for `goal`
     int32_t prev = kNone, next = kNone;  // idle list links (most recently used first)
   };
 

@@ -22,8 +22,8 @@ struct OpenTask {
 struct SchedulingState {
   const Grid* grid = nullptr;
   int t = 0;
-  std::span<const int32_t> positions;   // every agent's cell at t
-  std::span<const int> free_agents;     // agents without a task, in the order they became free
+  std::span<const int32_t> positions;    // every agent's cell at t
+  std::span<const int> free_agents;      // agents without a task, in the order they became free
   std::span<const OpenTask> open_tasks;  // revealed tasks no agent holds, oldest first
 };
 

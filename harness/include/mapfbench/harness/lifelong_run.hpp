@@ -20,7 +20,7 @@ namespace mapfbench {
 
 struct LifelongOutcome {
   Json record;
-  Solution solution;                   // every configuration, with LifelongSpec::keep_solution
+  Solution solution;                    // every configuration, with LifelongSpec::keep_solution
   std::vector<TaskPool::Event> events;  // every finished errand, likewise
   Config first_goals;                   // the goals at t = 0 (first errands, or starts)
   std::shared_ptr<const LifelongInstance> instance;
