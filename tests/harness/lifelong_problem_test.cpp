@@ -196,10 +196,19 @@ TEST(LifelongGenerator, TooManyAgents) {
   }
 }
 
-// The League of Robot Runners example problems, when LORR_DIR points at them.
+// The League of Robot Runners example problems: LORR_DIR, else a `lorr` folder beside the
+// benchmark data folder (where the data is laid out for development and CI).
 TEST(LorrProblem, ExampleProblemsLoad) {
-  const char* dir = std::getenv("LORR_DIR");
-  if (!dir || !*dir) GTEST_SKIP() << "LORR_DIR is not set";
+  std::string dir;
+  if (const char* env = std::getenv("LORR_DIR"); env && *env) {
+    dir = env;
+  } else if (const std::string bench = testing::bench_dir_or_empty(); !bench.empty()) {
+    fs::path data = fs::path(bench).lexically_normal();
+    if (!data.has_filename()) data = data.parent_path();  // a trailing '/'
+    const fs::path beside = data.parent_path() / "lorr";
+    if (fs::is_directory(beside)) dir = beside.string();
+  }
+  if (dir.empty()) GTEST_SKIP() << "LORR_DIR is not set and no lorr folder beside the benchmark";
   int found = 0;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (e.path().extension() != ".json") continue;
