@@ -88,6 +88,27 @@ TEST(Registry, DuplicateNameIsAnError) {
             "duplicate registration of test_widget 'const'");
 }
 
+TEST(Registry, RemoveUnregistersAndFreesTheName) {
+  auto& reg = Registry<TestWidget>::instance();
+  reg.add("runtime", "added at run time", [](Params& p, const Context& c) {
+    return std::unique_ptr<TestWidget>(std::make_unique<ConstWidget>(p, c));
+  });
+  EXPECT_TRUE(reg.contains("runtime"));
+  EXPECT_TRUE(reg.remove("runtime"));
+  EXPECT_FALSE(reg.contains("runtime"));
+  EXPECT_FALSE(reg.remove("runtime"));
+  EXPECT_EQ(reg.names(), (std::vector<std::string>{"const", "picky"}));
+  Params p;
+  EXPECT_EQ(error_of([&] { reg.create("runtime", p, Context{}); }),
+            "unknown test_widget 'runtime'; available: const, picky");
+  // The name can be registered again (a notebook cell re-run after an unregister).
+  reg.add("runtime", "again", [](Params& q, const Context& c) {
+    return std::unique_ptr<TestWidget>(std::make_unique<ConstWidget>(q, c));
+  });
+  EXPECT_EQ(reg.doc("runtime"), "again");
+  EXPECT_TRUE(reg.remove("runtime"));
+}
+
 TEST(Registry, DescribeReportsParametersAndFactoriesThatNeedThem) {
   const Json d = Registry<TestWidget>::instance().describe();
   ASSERT_EQ(d.size(), 2u);

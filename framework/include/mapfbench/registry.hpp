@@ -56,6 +56,11 @@ class Registry {
     return true;
   }
 
+  // Unregisters `name`; false when it was not registered. For components added at run time (the
+  // Python bindings), which must leave before their interpreter does. Not while a planner is
+  // being built from this registry.
+  bool remove(const std::string& name) { return entries_.erase(name) > 0; }
+
   bool contains(const std::string& name) const { return entries_.count(name) > 0; }
 
   std::vector<std::string> names() const {
