@@ -96,6 +96,8 @@ struct SweepWork {
   const std::vector<size_t>& units;  // the shard's, in plan order
   SweepStore& store;
   SweepProgress& progress;
+  std::function<void(const Json&, size_t, size_t)> on_record;
+  size_t to_run = 0;
   std::atomic<size_t> next{0}, ran{0}, failed{0};
   std::mutex fatal_mutex;
   std::exception_ptr fatal;
@@ -141,9 +143,10 @@ void run_unit(SweepWork& w, size_t unit, std::shared_ptr<const Instance>& cache)
     if (w.store.contains(planned.run_id)) continue;
     const Json record = record_of(w, planned, cache);
     w.store.append(record);
-    ++w.ran;
+    const size_t done = ++w.ran;
     if (!ok(record)) ++w.failed;
     w.progress.done(!ok(record));
+    if (w.on_record) w.on_record(record, done, w.to_run);
   }
 }
 
@@ -194,6 +197,8 @@ SweepSummary run_sweep(const SweepConfig& cfg, const SweepPlan& plan, const Swee
 
   SweepProgress progress(sum.planned - sum.skipped, sum.skipped, o.progress);
   SweepWork w(cfg, plan, units, store, progress);
+  w.on_record = o.on_record;
+  w.to_run = sum.planned - sum.skipped;
   run_workers(w, std::max(1, std::min<int>(o.jobs, int(units.size()))));
   progress.finish();
   if (w.fatal) std::rethrow_exception(w.fatal);

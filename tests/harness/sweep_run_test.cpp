@@ -164,6 +164,41 @@ TEST(SweepRun, ParallelJobsRecordEveryRunOnce) {
   expect_one_record_per_run(plan, out);
 }
 
+TEST(SweepRun, OnRecordSeesEveryStoredRecordAndCanStopTheSweep) {
+  const SweepConfig cfg = parse_cfg(tiny_header() + kPibt);
+  const std::string out = fresh_dir("sweep-on-record");
+  const SweepPlan plan = expand_sweep(cfg, out);
+  SweepOptions o;
+  o.out_dir = out;
+  o.progress = false;
+  std::vector<std::pair<std::string, size_t>> seen;
+  o.on_record = [&](const Json& r, size_t done, size_t total) {
+    EXPECT_EQ(total, plan.runs.size());
+    seen.emplace_back(r["run_id"].get<std::string>(), done);
+    if (done == 3) throw Error("stop here");
+  };
+  EXPECT_THROW(run_sweep(cfg, plan, o), Error);
+  // Called after the record was stored: the three records are in the file, in call order.
+  const auto records = results_of(out);
+  ASSERT_EQ(records.size(), 3u);
+  ASSERT_EQ(seen.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(seen[i].first, records[i]["run_id"].get<std::string>());
+    EXPECT_EQ(seen[i].second, i + 1);
+  }
+  // A resumed sweep counts only the runs still to do.
+  o.resume = true;
+  size_t last_total = 0, calls = 0;
+  o.on_record = [&](const Json&, size_t, size_t total) {
+    last_total = total;
+    ++calls;
+  };
+  run_sweep(cfg, plan, o);
+  EXPECT_EQ(calls, plan.runs.size() - 3);
+  EXPECT_EQ(last_total, plan.runs.size() - 3);
+  expect_one_record_per_run(plan, out);
+}
+
 TEST(SweepRun, APlannerThatThrowsIsRecordedAndTheSweepGoesOn) {
   const SweepConfig cfg = parse_cfg(tiny_header() +
                                     "agents: [4]\nplanners:\n  - planner: test_throw\n"

@@ -8,6 +8,7 @@
 
 #include "mapfbench/harness/sweep_config.hpp"
 #include "mapfbench/harness/sweep_plan.hpp"
+#include "mapfbench/json.hpp"
 
 namespace mapfbench {
 
@@ -19,6 +20,10 @@ struct SweepOptions {
   bool resume = false;
   std::string command_line;  // recorded in config.resolved.yaml
   bool progress = true;      // progress on stderr (a bar on a terminal, lines otherwise)
+  // Called after each run's record is stored, on the worker that ran it (several at once when
+  // jobs > 1): the record, the runs done so far and the runs to do in this invocation. An
+  // exception it throws stops the sweep as a store failure does, keeping what was written.
+  std::function<void(const Json& record, size_t done, size_t total)> on_record;
 };
 
 struct SweepSummary {
