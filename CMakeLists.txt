@@ -16,6 +16,7 @@ option(MAPFBENCH_WERROR "Treat warnings as errors" OFF)
 set(MAPFBENCH_SANITIZE "" CACHE STRING "Sanitizer build: address|undefined|thread (empty: none)")
 option(MAPFBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MAPFBENCH_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(MAPFBENCH_BUILD_PYTHON "Build the Python bindings (python/, needs pybind11-dev)" ON)
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -23,6 +24,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+
+# The Python extension links the static libraries and component objects into a shared module.
+if(MAPFBENCH_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(cmake/MapfbenchComponents.cmake)
 include(cmake/GitRevision.cmake)
@@ -91,6 +97,9 @@ set_target_properties(mapfbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 # `mapfbench --version` prints the project() version above with the git revision and build type.
 target_compile_definitions(mapfbench PRIVATE MAPFBENCH_VERSION="${PROJECT_VERSION}")
 
+if(MAPFBENCH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(MAPFBENCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

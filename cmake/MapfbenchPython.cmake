@@ -1,11 +1,12 @@
-# The Python 3 interpreter of analysis/, its tests and the script tests, found by FindPython3.
-# -DPython3_EXECUTABLE=/path/to/python3 chooses one. Without it, the first python3 (in PATH
-# order, then the system prefixes) that can import the analysis's modules is chosen before
-# FindPython3 runs: the python3 first on PATH is often a pyenv, conda or venv interpreter without
-# Debian's python3-matplotlib, and ctest would then skip the figure tests. When none has them,
+# The Python 3 interpreter of the analysis, the bindings (built for exactly this interpreter),
+# their tests and the script tests, found by FindPython3. -DPython3_EXECUTABLE=/path/to/python3
+# chooses one. Without it, the first python3 (in PATH order, then the system prefixes) that can
+# import the analysis's modules is chosen before FindPython3 runs: the python3 first on PATH is
+# often a pyenv, conda or venv interpreter without Debian's python3-matplotlib, python3-pandas
+# and python3-scipy, and ctest would then skip the analysis tests. When none has them,
 # FindPython3 picks as usual and those tests skip. The build folder gets `mapfbench-python`, a
 # launcher for the chosen interpreter, which scripts/demo.sh and .ci/run use.
-set(MAPFBENCH_PYTHON_MODULES matplotlib numpy)
+set(MAPFBENCH_PYTHON_MODULES matplotlib numpy pandas scipy)
 
 # Sets `out` to the first interpreter that imports every module of MAPFBENCH_PYTHON_MODULES,
 # or to "" when none does.
@@ -44,14 +45,17 @@ if(NOT DEFINED Python3_EXECUTABLE AND NOT DEFINED CACHE{Python3_EXECUTABLE})
   endif()
 endif()
 
-if(MAPFBENCH_BUILD_TESTS)
+if(MAPFBENCH_BUILD_PYTHON)
+  # The headers of the same interpreter: the extension is built for it and nothing else.
+  find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+elseif(MAPFBENCH_BUILD_TESTS)
   find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
 else()
   find_package(Python3 3.8 COMPONENTS Interpreter)
 endif()
 
 if(Python3_Interpreter_FOUND)
-  message(STATUS "Python for analysis/ and the tests: ${Python3_EXECUTABLE} (${Python3_VERSION}); "
+  message(STATUS "Python for the analysis, the bindings and the tests: ${Python3_EXECUTABLE} (${Python3_VERSION}); "
                  "change it with -DPython3_EXECUTABLE=...")
   file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/mapfbench-python @ONLY CONTENT [=[
 #!/bin/sh

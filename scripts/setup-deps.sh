@@ -8,7 +8,10 @@ set -euo pipefail
 
 packages=(build-essential cmake libfmt-dev libcli11-dev libyaml-cpp-dev libtbb-dev
           libbenchmark-dev libgtest-dev nlohmann-json3-dev python3-matplotlib python3-numpy
-          clang-format)
+          clang-format
+          # the Python bindings, the analysis on pandas, and `pip install .` into a venv
+          pybind11-dev python3-pybind11 python3-dev python3-pandas python3-scipy
+          python3-setuptools python3-wheel python3-venv)
 
 check_only=0
 case "${1:-}" in

@@ -15,13 +15,46 @@ add_dependencies(mapfbench_tests mapfbench)
 gtest_discover_tests(mapfbench_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "MAPFBENCH_BINARY=$<TARGET_FILE:mapfbench>")
 
-# Python tests of analysis/ (stdlib unittest; the figure tests need matplotlib and numpy and
-# skip without them), run by the interpreter cmake/MapfbenchPython.cmake chose.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/analysis)
-  add_test(NAME analysis_python
-           COMMAND ${Python3_EXECUTABLE} -m unittest discover -s tests/analysis -t .
+# Python tests of the analysis (tests/analysis/test_*.py, stdlib unittest, one ctest entry per
+# file; the figure tests need matplotlib and skip without it), run by the interpreter
+# cmake/MapfbenchPython.cmake chose on the package in python/, without the compiled extension.
+file(GLOB MAPFBENCH_ANALYSIS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_*.py)
+foreach(test ${MAPFBENCH_ANALYSIS_TESTS})
+  get_filename_component(name ${test} NAME_WE)
+  add_test(NAME analysis_${name} COMMAND ${Python3_EXECUTABLE} -m unittest tests.analysis.${name}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(analysis_python PROPERTIES ENVIRONMENT "MPLBACKEND=Agg")
+  set_tests_properties(analysis_${name} PROPERTIES ENVIRONMENT "MPLBACKEND=Agg")
+endforeach()
+
+# Python tests of the bindings (tests/python/test_*.py, one ctest entry per file) on the package
+# staged in <build>/python, for the same interpreter the extension was built for.
+if(TARGET mapfbench_python)
+  set(_python_env "PYTHONPATH=${MAPFBENCH_PYTHON_STAGE}" "MAPFBENCH_BINARY=$<TARGET_FILE:mapfbench>"
+                  "MPLBACKEND=Agg")
+  set(_python_tests ON)
+  if(MAPFBENCH_SANITIZE MATCHES "^(address|undefined)$")
+    # An instrumented extension in an uninstrumented interpreter: the sanitizer runtime must be
+    # loaded first. The interpreter's own allocations are not ours to report as leaks.
+    set(_lib asan)
+    if(MAPFBENCH_SANITIZE STREQUAL "undefined")
+      set(_lib ubsan)
+    endif()
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=lib${_lib}.so
+                    OUTPUT_VARIABLE _runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _python_env "LD_PRELOAD=${_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+  elseif(MAPFBENCH_SANITIZE)
+    message(STATUS "The Python binding tests do not run under -DMAPFBENCH_SANITIZE=${MAPFBENCH_SANITIZE}")
+    set(_python_tests OFF)
+  endif()
+  file(GLOB MAPFBENCH_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test ${MAPFBENCH_PYTHON_TESTS})
+    get_filename_component(name ${test} NAME_WE)
+    if(_python_tests)
+      add_test(NAME python_${name} COMMAND ${Python3_EXECUTABLE} -m unittest tests.python.${name}
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${_python_env}")
+    endif()
+  endforeach()
 endif()
 # Shell-level tests (scripts in tests/scripts/*.sh), each one ctest entry; their Python helpers
 # use the same interpreter ($MAPFBENCH_PYTHON).

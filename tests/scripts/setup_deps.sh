@@ -40,7 +40,7 @@ export PATH="$fake:$PATH"
 # All present: no apt-get at all.
 : >"$tmp/missing"
 out="$(bash scripts/setup-deps.sh)"
-[[ "$out" == "setup-deps: all 12 packages present" ]] || fail "unexpected: $out"
+[[ "$out" == "setup-deps: all 20 packages present" ]] || fail "unexpected: $out"
 [[ ! -s "$log" ]] || fail "apt-get ran although nothing was missing: $(cat "$log")"
 
 # Two missing, as root: update, then install exactly those two.
