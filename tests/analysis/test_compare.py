@@ -1,4 +1,5 @@
-"""analysis/compare.py through its command line: exit codes and messages of the nightly check."""
+"""analysis/compare.py (python3 -m mapfbench.analysis compare) through its command line: exit
+codes and messages of the nightly check, and the tolerance for runs stopped by a clock."""
 
 import json
 import os
@@ -10,7 +11,7 @@ import unittest
 
 from tests.analysis import ANALYSIS, SAMPLE, SAMPLE_TORN, sample_lines
 
-SCRIPT = os.path.join(ANALYSIS, "compare.py")
+SCRIPT = os.path.join(ANALYSIS, "compare.py")  # the wrapper of mapfbench.analysis.compare
 
 
 def run(*args):
@@ -108,14 +109,53 @@ class Compare(unittest.TestCase):
         self.assertEqual(code, 1)
         self.assertIn("appears 2 times in NEW", out)
 
-    def test_anytime_planner_quality_change_only_warns(self):
+    def test_a_run_stopped_by_a_clock_is_compared_with_a_tolerance(self):
+        # The sample's LaCAM* runs used their whole (matched) time: stopped by a clock.
         r = self.find(planner="lacam_star", agents=100, seed=0)
         r["soc"] += 3
         new = self.write("new.jsonl", self.records)
-        self.assertEqual(run(SAMPLE, new)[0], 1)
-        code, out, _ = run(SAMPLE, new, "--anytime", "lacam_star")
+        code, out, _ = run(SAMPLE, new)
+        self.assertEqual(code, 0, out)
+        self.assertNotIn("WARNING", out)
+        self.assertIn("note: 36 runs of lacam_star were stopped by a clock (a matched budget or "
+                      "their time limit): their soc and makespan are compared with a 5% "
+                      "tolerance (--quality-tol; --exact to compare them exactly); 1 differed "
+                      "within it", out)
+        # Exactly, as before: an error.
+        code, out, _ = run(SAMPLE, new, "--exact")
+        self.assertEqual(code, 1)
+        self.assertIn("ERROR soc changed", out)
+        # Beyond the tolerance: a warning naming it, not a failure.
+        r["soc"] = int(r["soc"] * 1.2)
+        code, out, _ = run(SAMPLE, self.write("new.jsonl", self.records))
         self.assertEqual(code, 0)
-        self.assertIn("WARNING soc changed", out)
+        self.assertRegex(out, r"WARNING soc changed \d+ -> \d+ \(\+\d+\.\d%, beyond the 5% "
+                              r"tolerance of a run stopped by a clock\)")
+        # A deterministic planner's SOC is still compared exactly.
+        f = self.find(planner="pibt", agents=100, seed=0)
+        f["soc"] += 1
+        self.assertEqual(run(SAMPLE, self.write("new.jsonl", self.records))[0], 1)
+
+    def test_a_matched_budget_marks_a_run_stopped_by_a_clock(self):
+        # A record as the harness writes it: budget_ms set, time_limit_s the hard limit.
+        for r in self.records:
+            if r["planner"] == "lacam_star":
+                r["budget_ms"], r["time_limit_s"] = r["total_ms"], 30.0
+        old = self.write("old.jsonl", self.records)
+        r = self.find(planner="lacam_star", agents=50, seed=1)
+        r["soc"] += 2
+        code, out, _ = run(old, self.write("new.jsonl", self.records))
+        self.assertEqual(code, 0, out)
+        self.assertIn("1 differed within it", out)
+
+    def test_anytime_names_a_planner_compared_with_the_tolerance(self):
+        r = self.find(planner="fhhf", agents=50, horizon=10, seed=1)
+        r["soc"] += 1
+        new = self.write("new.jsonl", self.records)
+        self.assertEqual(run(SAMPLE, new)[0], 1)
+        code, out, _ = run(SAMPLE, new, "--anytime", "fhhf")
+        self.assertEqual(code, 0, out)
+        self.assertIn("runs of fhhf were stopped by a clock", out)
 
     def test_json_output(self):
         r = self.find(planner="fhhf", agents=50, horizon=5, seed=0)

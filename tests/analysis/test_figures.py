@@ -1,5 +1,6 @@
-"""analysis/figures.py: every expected figure is written as a real PNG and PDF. Skipped where
-matplotlib is missing (figures.py then raises ImportError; test_figures_without_matplotlib.py
+"""mapfbench.analysis.figures: every expected figure is written as a real PNG and PDF, for the
+paper's comparison and for any other sweep, and every legend states its n. Skipped where
+matplotlib is missing (the module then raises ImportError; test_missing_dependencies.py
 checks that path)."""
 
 import contextlib
@@ -8,13 +9,14 @@ import os
 import shutil
 import tempfile
 import unittest
+from unittest import mock
 
 from tests.analysis import SAMPLE, SAMPLE_TORN, sample_lines
 
-import mapfbench_results as mr
+from mapfbench.analysis.results import load_results
 
 try:
-    import figures
+    from mapfbench.analysis import figures
 except ImportError as e:
     if e.name != "matplotlib":  # any other import problem is a real error
         raise
@@ -34,6 +36,25 @@ def run_main(argv):
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
         code = figures.main(argv)
     return code, out.getvalue(), err.getvalue()
+
+
+def legend_texts(df, out, **kwargs):
+    """stem -> legend entry texts of every figure make_figures draws."""
+    seen = {}
+    real_save = figures.save
+
+    def save(fig, out_dir, stem, written):
+        texts = []
+        for ax in fig.axes:
+            leg = ax.get_legend()
+            if leg is not None:
+                texts += [t.get_text() for t in leg.get_texts()]
+        seen[stem] = texts
+        real_save(fig, out_dir, stem, written)
+
+    with mock.patch.object(figures, "save", save), contextlib.redirect_stderr(io.StringIO()):
+        figures.make_figures(df, out, **kwargs)
+    return seen
 
 
 @needs_matplotlib
@@ -77,14 +98,33 @@ class SampleFigures(unittest.TestCase):
         self.assertTrue(os.path.exists(os.path.join(self.out, "success_rate_%s.png" % MAPS[0])))
         self.assertFalse(os.path.exists(os.path.join(self.out, "success_rate_%s.png" % MAPS[1])))
 
-    def test_exclusions_reported(self):
+    def test_exclusions_and_the_compared_planners_reported(self):
         self.assertIn("excluded 1 of 90 runs", self.stdout)
         self.assertIn("random-32-32-10 fhhf H=5: 1 failed", self.stdout)
         self.assertIn("torn", self.stderr)
+        self.assertIn("figures: fhhf against lacam_star", self.stderr)
 
 
 @needs_matplotlib
-class BadInput(unittest.TestCase):
+class Legends(unittest.TestCase):
+    def test_every_legend_entry_states_its_n_one_per_instance(self):
+        with tempfile.TemporaryDirectory() as d:
+            seen = legend_texts(load_results(SAMPLE), d)
+        stem = "tnbe_%s" % MAPS[0]
+        self.assertIn(stem, seen)
+        for name, texts in seen.items():
+            if name.startswith("success_rate"):
+                continue  # bars annotated with their run counts instead
+            self.assertTrue(texts, name)
+            for t in texts:
+                self.assertRegex(t, r"\(n=\d+(–\d+)?\)$", "%s: %s" % (name, t))
+        # LaCAM*'s two matched copies of each of the 3 instances per N are 3 observations.
+        self.assertIn("LaCAM* (n=3)", seen[stem])
+        self.assertIn("H=5 (n=2–3)", seen[stem])  # one of its runs failed
+
+
+@needs_matplotlib
+class AnySweep(unittest.TestCase):
     def setUp(self):
         self.dir = tempfile.mkdtemp(prefix="mapfbench-figs-")
 
@@ -104,18 +144,49 @@ class BadInput(unittest.TestCase):
         self.assertIn("no results", err)
         self.assertFalse(os.path.exists(os.path.join(self.dir, "f")))
 
-    def test_missing_baseline_names_what_is_present(self):
+    def test_a_named_baseline_that_is_absent_names_what_is_present(self):
         self.write([line for line in sample_lines() if '"planner": "lacam_star"' not in line])
-        code, _, err = run_main([self.dir, "--out", os.path.join(self.dir, "f")])
+        code, _, err = run_main([self.dir, "--out", os.path.join(self.dir, "f"),
+                                 "--baseline", "lacam_star"])
         self.assertEqual(code, 2)
         self.assertIn("no runs of baseline planner 'lacam_star'", err)
         self.assertIn("fhhf, pibt", err)
 
+    def test_without_lacam_star_the_results_choose_the_baseline(self):
+        # nightly.yaml has no LaCAM*: compare against what is there.
+        self.write([line for line in sample_lines() if '"planner": "lacam_star"' not in line])
+        out = os.path.join(self.dir, "f")
+        code, stdout, err = run_main([self.dir, "--out", out])
+        self.assertEqual(code, 0, err)
+        self.assertIn("figures: fhhf against pibt", err)
+        self.assertIn(os.path.join(out, "tnbe_ratio_%s.png" % MAPS[1]), stdout)
+
+    def test_without_an_online_planner_the_absolute_figures(self):
+        self.write([line for line in sample_lines() if '"planner": "fhhf"' not in line])
+        out = os.path.join(self.dir, "f")
+        code, stdout, err = run_main([self.dir, "--out", out])
+        self.assertEqual(code, 0, err)
+        self.assertIn("absolute figures", err)
+        for map_name in MAPS:
+            for kind in ("tnbe", "soc_ratio"):
+                self.assertTrue(os.path.isfile(os.path.join(out, "%s_%s.png" % (kind, map_name))))
+            self.assertFalse(os.path.exists(os.path.join(out, "tnbe_ratio_%s.png" % map_name)))
+            self.assertFalse(os.path.exists(os.path.join(out, "step_time_%s.png" % map_name)))
+
+    def test_only_an_online_planner_draws_its_step_times_too(self):
+        self.write([line for line in sample_lines() if '"planner": "fhhf"' in line])
+        out = os.path.join(self.dir, "f")
+        code, _, err = run_main([self.dir, "--out", out])
+        self.assertEqual(code, 0, err)
+        for kind in ("tnbe", "soc_ratio", "step_time"):
+            self.assertTrue(os.path.isfile(os.path.join(out, "%s_%s.png" % (kind, MAPS[0]))))
+
     def test_other_baseline_by_name(self):
         # pibt as the baseline: no matched_run_id, so pairing falls back to the same instance.
         self.write(sample_lines())
-        records = mr.load(self.dir)
-        written = figures.make_figures(records, os.path.join(self.dir, "f"), "fhhf", "pibt")
+        with contextlib.redirect_stderr(io.StringIO()):
+            written = figures.make_figures(load_results(self.dir), os.path.join(self.dir, "f"),
+                                           "fhhf", "pibt")
         self.assertIn(os.path.join(self.dir, "f", "tnbe_ratio_%s.png" % MAPS[1]), written)
 
     def test_default_output_folder_is_inside_the_results_dir(self):
@@ -125,6 +196,21 @@ class BadInput(unittest.TestCase):
         self.assertEqual(code, 0, err)
         self.assertTrue(os.path.isfile(os.path.join(
             self.dir, "figures", "soc_ratio_warehouse-10-20-10-2-1.png")), out)
+
+    def test_the_wrapper_script_and_the_package_command_agree(self):
+        import subprocess
+        import sys
+        from tests.analysis import ANALYSIS, PYTHON, REPO
+        self.write([line for line in sample_lines()
+                    if '"map_name": "warehouse-10-20-10-2-1"' in line])
+        env = dict(os.environ, MPLBACKEND="Agg", PYTHONPATH=PYTHON)
+        for cmd in ([sys.executable, os.path.join(ANALYSIS, "figures.py")],
+                    [sys.executable, "-m", "mapfbench.analysis", "figures"]):
+            out = os.path.join(self.dir, cmd[-1].replace("/", "_"))
+            r = subprocess.run(cmd + [self.dir, "--out", out], cwd=REPO, env=env,
+                               capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(len(os.listdir(out)), 8, r.stdout)  # 4 figures x PNG + PDF
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
-"""Loader, statistics and pairing of analysis/mapfbench_results.py."""
+"""The loader (results -> one flat DataFrame), the statistics (one observation per instance,
+geometric means with positive intervals) and the pairing of online and baseline runs."""
 
 import contextlib
 import io
@@ -8,9 +9,10 @@ import os
 import tempfile
 import unittest
 
-from tests.analysis import SAMPLE, SAMPLE_TORN, sample_lines
+from tests.analysis import SAMPLE, SAMPLE_TORN, sample_lines, write_jsonl
 
-import mapfbench_results as mr
+from mapfbench.analysis import paper, results, stats
+from mapfbench.analysis.results import ResultsError, load_results
 
 
 def write_lines(directory, name, lines):
@@ -20,99 +22,129 @@ def write_lines(directory, name, lines):
     return path
 
 
-class StudentT(unittest.TestCase):
-    def test_critical_values_match_the_published_table(self):
-        # Two-sided 95% and 99% values from any statistics textbook table.
-        table95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 9: 2.262, 10: 2.228,
-                   20: 2.086, 29: 2.045, 30: 2.042, 60: 2.000, 120: 1.980}
-        for df, expected in table95.items():
-            self.assertAlmostEqual(mr.t_critical(0.95, df), expected, places=3, msg="df=%d" % df)
-        self.assertAlmostEqual(mr.t_critical(0.99, 1), 63.657, places=3)
-        self.assertAlmostEqual(mr.t_critical(0.99, 10), 3.169, places=3)
-
-    def test_large_df_tends_to_the_normal_quantile(self):
-        self.assertAlmostEqual(mr.t_critical(0.95, 10 ** 6), 1.959966, places=5)
-        # Both sides of the switch to the asymptotic expansion agree.
-        self.assertAlmostEqual(mr.t_critical(0.95, 2000), mr.t_critical(0.95, 2001), places=5)
-
-    def test_rejects_bad_arguments(self):
-        with self.assertRaises(ValueError):
-            mr.t_critical(1.5, 3)
-        with self.assertRaises(ValueError):
-            mr.t_critical(0.95, 0)
+def log_t_by_hand(xs, t_crit):
+    """The log-space t interval computed without the module: for checking it."""
+    logs = [math.log(x) for x in xs]
+    n = len(logs)
+    m = sum(logs) / n
+    s = math.sqrt(sum((v - m) ** 2 for v in logs) / (n - 1))
+    h = t_crit * s / math.sqrt(n)
+    return math.exp(m), math.exp(m - h), math.exp(m + h)
 
 
-class MeanCI(unittest.TestCase):
-    def test_known_sample_three_values(self):
-        s = mr.mean_ci([10, 12, 14])
-        # mean 12, s = 2, half = t(0.975, 2) * 2 / sqrt(3) = 4.302653 * 1.154701 = 4.968275
+class PositiveInterval(unittest.TestCase):
+    def test_geometric_mean_and_log_t_interval_of_three_values(self):
+        s = stats.positive_interval([10, 12, 14])
+        # t(0.975, 2) = 4.302653 from any table; gmean = 1680^(1/3) = 11.887844
+        center, lo, hi = log_t_by_hand([10, 12, 14], 4.302653)
         self.assertEqual(s.n, 3)
-        self.assertAlmostEqual(s.mean, 12.0)
-        self.assertAlmostEqual(s.std, 2.0)
-        self.assertAlmostEqual(s.half, 4.968275, places=5)
-        self.assertAlmostEqual(s.lo, 7.031725, places=5)
-        self.assertAlmostEqual(s.hi, 16.968275, places=5)
+        self.assertAlmostEqual(s.center, 11.887844, places=5)
+        self.assertAlmostEqual(s.center, center, places=9)
+        self.assertAlmostEqual(s.lo, lo, places=5)
+        self.assertAlmostEqual(s.hi, hi, places=5)
 
-    def test_known_sample_five_values(self):
-        s = mr.mean_ci([1.0, 2.0, 3.0, 4.0, 5.0])
-        # s = sqrt(2.5) = 1.581139, half = 2.776445 * 1.581139 / sqrt(5) = 1.963243
-        self.assertAlmostEqual(s.half, 1.963243, places=5)
+    def test_five_values_at_99_percent(self):
+        xs = [1.0, 2.0, 3.0, 4.0, 5.0]
+        s = stats.positive_interval(xs, level=0.99)
+        _, lo, hi = log_t_by_hand(xs, 4.604095)  # t(0.995, 4)
+        self.assertAlmostEqual(s.lo, lo, places=5)
+        self.assertAlmostEqual(s.hi, hi, places=5)
 
-    def test_none_and_nan_are_dropped(self):
-        s = mr.mean_ci([None, 1.0, float("nan"), 3.0])
+    def test_interval_never_leaves_the_positive_axis(self):
+        # Symmetric Student-t on these gives 0.120 +- 0.379: a negative lower bound for a time.
+        xs = [0.01, 0.05, 0.3]
+        mean = sum(xs) / 3
+        sd = math.sqrt(sum((x - mean) ** 2 for x in xs) / 2)
+        self.assertLess(mean - 4.302653 * sd / math.sqrt(3), 0)
+        for method in stats.METHODS:
+            s = stats.positive_interval(xs, method=method)
+            self.assertGreater(s.lo, 0, method)
+            self.assertLess(s.lo, s.center, method)
+            self.assertGreater(s.hi, s.center, method)
+
+    def test_ratio_and_its_inverse_have_reciprocal_geometric_means(self):
+        xs = [0.5, 0.25, 2.0, 0.8]
+        a = stats.positive_interval(xs)
+        b = stats.positive_interval([1 / x for x in xs])
+        self.assertAlmostEqual(a.center * b.center, 1.0)
+        self.assertAlmostEqual(a.lo * b.hi, 1.0)
+
+    def test_bootstrap_is_deterministic_and_brackets_the_geometric_mean(self):
+        xs = [3.1, 2.7, 4.4, 3.9, 2.2, 5.0, 3.3]
+        a = stats.positive_interval(xs, method="bootstrap")
+        b = stats.positive_interval(xs, method="bootstrap")
+        self.assertEqual(a, b)
+        self.assertTrue(a.lo < a.center < a.hi)
+
+    def test_missing_values_are_dropped_and_one_value_has_no_interval(self):
+        s = stats.positive_interval([None, 1.0, float("nan"), 4.0])
         self.assertEqual(s.n, 2)
-        self.assertAlmostEqual(s.mean, 2.0)
+        self.assertAlmostEqual(s.center, 2.0)
+        one = stats.positive_interval([5.0])
+        self.assertEqual(one.n, 1)
+        self.assertAlmostEqual(one.center, 5.0)
+        self.assertTrue(math.isnan(one.lo) and math.isnan(one.hi))
+        self.assertEqual(stats.positive_interval([]).n, 0)
 
-    def test_single_run_has_no_interval_and_empty_has_no_mean(self):
-        one = mr.mean_ci([5.0])
-        self.assertEqual((one.n, one.mean), (1, 5.0))
-        self.assertTrue(math.isnan(one.half))
-        self.assertTrue(math.isnan(mr.mean_ci([]).mean))
-
-    def test_formatting(self):
-        self.assertEqual(mr.fmt_mean_ci(mr.mean_ci([10, 12, 14])), "12.0 ± 5.0")
-        self.assertEqual(mr.fmt_mean_ci(mr.mean_ci([5.0])), "5.00")
-        self.assertEqual(mr.fmt_mean_ci(mr.mean_ci([])), "–")
-        self.assertEqual(mr.fmt_num(0.012345), "0.0123")
-        self.assertEqual(mr.fmt_num(1234.4), "1234")
+    def test_bad_arguments(self):
+        with self.assertRaises(ValueError):
+            stats.positive_interval([1, 2], level=1.5)
+        with self.assertRaises(ValueError):
+            stats.positive_interval([1, 2], method="student")
 
 
 class Loading(unittest.TestCase):
-    def test_sample_loads_every_record(self):
-        records = mr.load(SAMPLE)
-        self.assertEqual(len(records), 90)
-        by_planner = mr.group_by(records, "planner")
-        self.assertEqual({k[0]: len(v) for k, v in by_planner.items()},
+    def test_sample_loads_every_record_into_one_flat_frame(self):
+        df = load_results(SAMPLE)
+        self.assertEqual(len(df), 90)
+        self.assertEqual(df["planner"].value_counts().to_dict(),
                          {"fhhf": 36, "lacam_star": 36, "pibt": 18})
-        self.assertEqual(sorted(set(r["map_name"] for r in records)),
+        self.assertEqual(sorted(set(df["map_name"])),
                          ["random-32-32-10", "warehouse-10-20-10-2-1"])
+        # params, stats and components become dotted columns
+        for column in ("params.horizon", "params.congestion.max_rounds", "stats.groups_mean",
+                       "stats.nodes", "components.grouper", "source", "ok", "soc_ratio"):
+            self.assertIn(column, df.columns)
+        first = json.loads(sample_lines()[0])
+        row = df.iloc[0]
+        self.assertEqual(row["params.horizon"], first["params"]["horizon"])
+        self.assertEqual(row["components.grouper"], first["components"]["grouper"])
+        self.assertAlmostEqual(row["soc_ratio"], first["soc"] / first["soc_lb"])
+        self.assertEqual(row["source"], "%s:1" % SAMPLE)
+
+    def test_integers_stay_integers(self):
+        df = load_results(SAMPLE)
+        self.assertEqual(str(df["agents"].dtype), "int64")
+        # one failed run has soc null: nullable Int64, not float
+        self.assertEqual(str(df["soc"].dtype), "Int64")
+        self.assertEqual(int(df["soc"].isna().sum()), 1)
+        self.assertEqual(str(df["success"].dtype), "bool")
 
     def test_directory_is_read_through_results_jsonl(self):
         with tempfile.TemporaryDirectory() as d:
             write_lines(d, "results.jsonl", sample_lines())
-            self.assertEqual(len(mr.load(d)), 90)
+            self.assertEqual(len(load_results(d)), 90)
 
     def test_torn_last_line_is_skipped_with_a_warning(self):
         err = io.StringIO()
         with contextlib.redirect_stderr(err):
-            torn = mr.load(SAMPLE_TORN)
-        self.assertEqual([r["run_id"] for r in torn], [r["run_id"] for r in mr.load(SAMPLE)])
+            torn = load_results(SAMPLE_TORN)
+        self.assertEqual(list(torn["run_id"]), list(load_results(SAMPLE)["run_id"]))
         self.assertIn("warning:", err.getvalue())
         self.assertIn("sample_results_torn.jsonl:91", err.getvalue())
 
     def test_trailing_empty_lines_are_fine(self):
-        lines = sample_lines()[:3]
         with tempfile.TemporaryDirectory() as d:
-            path = write_lines(d, "r.jsonl", lines + ["", "", ""])
-            self.assertEqual(len(mr.load(path)), 3)
+            path = write_lines(d, "r.jsonl", sample_lines()[:3] + ["", "", ""])
+            self.assertEqual(len(load_results(path)), 3)
 
     def test_bad_middle_line_names_file_and_line(self):
         lines = sample_lines()[:4]
         lines[2] = lines[2][:40]  # torn, but not the last line: real corruption
         with tempfile.TemporaryDirectory() as d:
             path = write_lines(d, "r.jsonl", lines)
-            with self.assertRaises(mr.ResultsError) as ctx:
-                mr.load(path)
+            with self.assertRaises(ResultsError) as ctx:
+                load_results(path)
             self.assertIn("%s:3:" % path, str(ctx.exception))
             self.assertIn("unparsable", str(ctx.exception))
 
@@ -122,97 +154,124 @@ class Loading(unittest.TestCase):
         del broken["success"]
         with tempfile.TemporaryDirectory() as d:
             path = write_lines(d, "a.jsonl", ["[1, 2]", good])
-            with self.assertRaisesRegex(mr.ResultsError, r"a\.jsonl:1: expected a JSON object"):
-                mr.load(path)
+            with self.assertRaisesRegex(ResultsError, r"a\.jsonl:1: expected a JSON object"):
+                load_results(path)
             path = write_lines(d, "b.jsonl", [good, json.dumps(broken)])
-            with self.assertRaisesRegex(mr.ResultsError, r"b\.jsonl:2: .*success"):
-                mr.load(path)
+            with self.assertRaisesRegex(ResultsError, r"b\.jsonl:2: .*success"):
+                load_results(path)
 
     def test_missing_path_and_directory_without_results(self):
         with tempfile.TemporaryDirectory() as d:
-            with self.assertRaisesRegex(mr.ResultsError, "has no results.jsonl"):
-                mr.load(d)
-            with self.assertRaisesRegex(mr.ResultsError, "no such file"):
-                mr.load(os.path.join(d, "nope.jsonl"))
+            with self.assertRaisesRegex(ResultsError, "has no results.jsonl"):
+                load_results(d)
+            with self.assertRaisesRegex(ResultsError, "no such file"):
+                load_results(os.path.join(d, "nope.jsonl"))
 
     def test_defaults_are_derived_from_the_record(self):
         rec = {"run_id": "x", "planner": "fhhf", "agents": 3, "success": True, "valid": True,
                "map": "maps/empty-8-8.map", "params": {"horizon": 7}}
         with tempfile.TemporaryDirectory() as d:
-            path = write_lines(d, "r.jsonl", [json.dumps(rec)])
-            r = mr.load(path)[0]
-        self.assertEqual((r["map_name"], r["label"], r["horizon"]), ("empty-8-8", "fhhf", 7))
+            row = load_results(write_jsonl(d, [rec])).iloc[0]
+        self.assertEqual((row["map_name"], row["label"], row["horizon"]), ("empty-8-8", "fhhf", 7))
 
     def test_duplicates_keep_the_last_with_a_warning(self):
-        recs = [{"run_id": "a", "v": 1}, {"run_id": "b", "v": 2}, {"run_id": "a", "v": 3}]
+        recs = [{"run_id": r, "planner": "p", "agents": 1, "success": True, "valid": True,
+                 "v": v} for r, v in (("a", 1), ("b", 2), ("a", 3))]
         err = io.StringIO()
-        with contextlib.redirect_stderr(err):
-            kept = mr.unique_runs(recs)
-        self.assertEqual([(r["run_id"], r["v"]) for r in kept], [("b", 2), ("a", 3)])
+        with tempfile.TemporaryDirectory() as d, contextlib.redirect_stderr(err):
+            kept = load_results(write_jsonl(d, recs))
+        self.assertEqual(list(zip(kept["run_id"], kept["v"])), [("b", 2), ("a", 3)])
         self.assertIn("appears 2 times", err.getvalue())
 
 
-class Grouping(unittest.TestCase):
-    def test_group_by_sorts_none_first_and_numbers_numerically(self):
-        recs = [{"h": 10}, {"h": None}, {"h": 5}, {"h": 10}]
-        groups = mr.group_by(recs, "h")
-        self.assertEqual(list(groups), [(None,), (5,), (10,)])
-        self.assertEqual(len(groups[(10,)]), 2)
+class OnePerInstance(unittest.TestCase):
+    def test_summarize_counts_matched_copies_of_an_instance_once(self):
+        df = load_results(SAMPLE)
+        got = stats.summarize(df, "tnbe_ms", by=["map_name", "label", "agents"])
+        row = got[(got["map_name"] == "random-32-32-10") & (got["label"] == "lacam_star") &
+                  (got["agents"] == 50)].iloc[0]
+        # 6 LaCAM* runs (matched to H=5 and to H=10) on 3 instances: n = 3, each instance the
+        # median of its two copies.
+        self.assertEqual(row["n"], 3)
+        raw = [json.loads(line) for line in sample_lines()]
+        per_instance = {}
+        for r in raw:
+            if (r["planner"], r["map_name"], r["agents"]) == ("lacam_star", "random-32-32-10", 50):
+                per_instance.setdefault((r["scen"], r["seed"]), []).append(r["tnbe_ms"])
+        medians = [sum(v) / 2 for v in per_instance.values()]
+        self.assertEqual(len(medians), 3)
+        gmean = math.exp(sum(math.log(m) for m in medians) / 3)
+        self.assertAlmostEqual(row["gmean"], gmean)
 
-    def test_filter_records(self):
-        records = mr.load(SAMPLE)
-        got = mr.filter_records(records, planner="fhhf", agents={50, 150},
-                                horizon=lambda h: h == 10)
-        self.assertEqual(len(got), 2 * 2 * 3)  # 2 maps x 2 N x 3 seeds
-        self.assertTrue(all(r["agents"] in (50, 150) and r["horizon"] == 10 for r in got))
+    def test_summarize_leaves_out_runs_that_did_not_count(self):
+        df = load_results(SAMPLE)
+        got = stats.summarize(df, "tnbe_ms", by=["map_name", "label", "horizon", "agents"])
+        row = got[(got["map_name"] == "random-32-32-10") & (got["label"] == "fhhf") &
+                  (got["horizon"] == 5) & (got["agents"] == 150)].iloc[0]
+        self.assertEqual(row["n"], 2)
 
     def test_exclusions_report_the_failed_run(self):
-        records = mr.load(SAMPLE)
-        self.assertEqual(mr.exclusions(records),
-                         {("random-32-32-10", "fhhf", 5): {"failed": 1}})
-        self.assertIn("excluded 1 of 90 runs", mr.exclusion_lines(records)[0])
+        df = load_results(SAMPLE)
+        self.assertEqual(results.exclusions(df), {("random-32-32-10", "fhhf", 5): {"failed": 1}})
+        self.assertIn("excluded 1 of 90 runs", results.exclusion_lines(df)[0])
 
 
 class Pairing(unittest.TestCase):
     def setUp(self):
-        self.records = mr.load(SAMPLE)
-        self.online = [r for r in self.records if r["planner"] == "fhhf"]
-        self.base = [r for r in self.records if r["planner"] == "lacam_star"]
+        self.df = load_results(SAMPLE)
+        self.online = self.df[self.df["planner"] == "fhhf"]
+        self.base = self.df[self.df["planner"] == "lacam_star"]
 
     def test_matched_run_id_pairs_each_fhhf_run_with_its_own_lacam_star(self):
-        report = mr.pair_runs(self.online, self.base)
+        report = paper.pair_runs(self.online, self.base)
         self.assertEqual(len(report.pairs), 36)
         self.assertFalse(report.unpaired or report.ambiguous)
-        for p in report.pairs:
-            self.assertEqual(p.how, "matched")
-            self.assertEqual(p.baseline["matched_run_id"], p.online["run_id"])
+        for _, p in report.pairs.iterrows():
+            self.assertEqual(p["how"], "matched")
+            self.assertEqual(self.base.loc[p["baseline"], "matched_run_id"],
+                             self.online.loc[p["online"], "run_id"])
 
     def test_falls_back_to_the_same_instance(self):
         # One unmatched baseline per instance, as a sweep with a fixed time limit produces.
-        seen, base = set(), []
-        for b in self.base:
-            if mr.instance_key(b) not in seen:
-                seen.add(mr.instance_key(b))
-                base.append(dict(b, matched_run_id=None))
-        report = mr.pair_runs(self.online, base)
+        first = self.base.drop_duplicates(list(results.INSTANCE)).copy()
+        first["matched_run_id"] = None
+        report = paper.pair_runs(self.online, first)
         self.assertEqual(len(report.pairs), 36)
-        for p in report.pairs:
-            self.assertEqual(p.how, "instance")
-            self.assertEqual(mr.instance_key(p.online), mr.instance_key(p.baseline))
+        for _, p in report.pairs.iterrows():
+            self.assertEqual(p["how"], "instance")
+            self.assertEqual(paper.instance_key(self.online.loc[p["online"]]),
+                             paper.instance_key(first.loc[p["baseline"]]))
 
     def test_two_unmatched_candidates_are_ambiguous_not_guessed(self):
-        base = [dict(b, matched_run_id=None) for b in self.base]  # two per instance
-        report = mr.pair_runs(self.online, base)
+        base = self.base.copy()
+        base["matched_run_id"] = None  # two per instance
+        report = paper.pair_runs(self.online, base)
         self.assertEqual((len(report.pairs), len(report.ambiguous)), (0, 36))
 
     def test_a_baseline_matched_to_another_run_is_not_reused(self):
-        h5 = [r for r in self.online if r["horizon"] == 5]
-        h10_ids = set(r["run_id"] for r in self.online if r["horizon"] == 10)
-        only_h10_baselines = [b for b in self.base if b["matched_run_id"] in h10_ids]
-        report = mr.pair_runs(self.online, only_h10_baselines)
+        h5 = self.online[self.online["horizon"] == 5]
+        h10_ids = set(self.online.loc[self.online["horizon"] == 10, "run_id"])
+        only_h10 = self.base[self.base["matched_run_id"].isin(h10_ids)]
+        report = paper.pair_runs(self.online, only_h10)
         self.assertEqual(len(report.pairs), 18)
-        self.assertEqual(set(r["run_id"] for r in report.unpaired),
-                         set(r["run_id"] for r in h5))
+        self.assertEqual(set(self.online.loc[report.unpaired, "run_id"]), set(h5["run_id"]))
+
+
+class ChoosingPlanners(unittest.TestCase):
+    def test_defaults_and_what_the_results_hold(self):
+        df = load_results(SAMPLE)
+        self.assertEqual(paper.choose_planners(df), ("fhhf", "lacam_star"))
+        no_star = df[df["planner"] != "lacam_star"]
+        self.assertEqual(paper.choose_planners(no_star), ("fhhf", "pibt"))
+        offline = df[df["planner"] != "fhhf"]
+        self.assertEqual(paper.choose_planners(offline), (None, "lacam_star"))
+
+    def test_a_named_planner_must_be_present(self):
+        df = load_results(SAMPLE)
+        with self.assertRaisesRegex(ResultsError, r"no runs of baseline planner 'lacam' "
+                                                  r"\(planners/labels present: fhhf, "
+                                                  r"lacam_star, pibt\)"):
+            paper.choose_planners(df, baseline="lacam")
 
 
 if __name__ == "__main__":
