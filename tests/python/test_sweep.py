@@ -84,6 +84,18 @@ class Sweeps(unittest.TestCase):
         b = read_jsonl(os.path.join(self.dir, "py", "results.jsonl"))
         self.assertEqual([stable(x) for x in a], [stable(x) for x in b])
 
+    def test_parallel_jobs_with_a_python_component_give_the_same_records(self):
+        one = os.path.join(self.dir, "one")
+        two = os.path.join(self.dir, "two")
+        calls = []
+        mapfbench.Sweep(CONFIG).run(one, progress=False)
+        mapfbench.Sweep(CONFIG).run(two, jobs=2, progress=lambda r, d, t: calls.append(d))
+        self.assertEqual(sorted(calls), list(range(1, 13)))
+        key = lambda r: r["run_id"]  # noqa: E731 - jobs=2 records in completion order
+        a = sorted(read_jsonl(os.path.join(one, "results.jsonl")), key=key)
+        b = sorted(read_jsonl(os.path.join(two, "results.jsonl")), key=key)
+        self.assertEqual([stable(x) for x in a], [stable(x) for x in b])
+
     def test_a_callback_that_raises_stops_the_sweep_keeping_what_ran(self):
         def stop(rec, done, total):
             if done == 2:
