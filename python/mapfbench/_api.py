@@ -50,7 +50,7 @@ class SolveResult:
 
 
 def solve(map, scen=None, agents=None, planner=None, params=None, *, seed=0, threads=1,
-          time_limit=60.0, label=None):
+          time_limit=60.0, step_time_limit=None, label=None):
     """Runs `planner` on the first `agents` agents of `scen` on `map`, as `mapfbench solve` does:
     the harness times it, validates the solution independently and builds the result record.
 
@@ -59,8 +59,8 @@ def solve(map, scen=None, agents=None, planner=None, params=None, *, seed=0, thr
     params    -- planner parameters, {"horizon": 10, "grouper": "conflict_components"}; nested
                  dicts are components with their own parameters, {"congestion": {"name":
                  "enlarge", "max_rounds": 5}}
-    seed, threads, time_limit (seconds), label -- as the CLI's --seed, --threads, --time-limit,
-                 --label
+    seed, threads, time_limit (seconds), step_time_limit (ms, online planners), label -- as
+                 the CLI's --seed, --threads, --time-limit, --step-time-limit, --label
 
     Returns a SolveResult (unpacks as `record, solution`). Bad input (files, planner names,
     parameters) raises mapfbench.Error with the CLI's message; a planner that fails, times out
@@ -81,7 +81,9 @@ def solve(map, scen=None, agents=None, planner=None, params=None, *, seed=0, thr
     return SolveResult(*_core._solve(
         None if instance else map, None if instance else scen,
         instance.num_agents if instance else int(agents), str(planner), params, int(seed),
-        int(threads), float(time_limit), "" if label is None else str(label), instance))
+        int(threads), float(time_limit),
+        None if step_time_limit is None else float(step_time_limit),
+        "" if label is None else str(label), instance))
 
 
 def find_violation(instance, solution):

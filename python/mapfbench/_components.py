@@ -11,7 +11,8 @@ component: in solve() params, in a Sweep, and in the record's `components`.
 
 A component class is built once per run as Class(params, ctx) (or Class(params), or Class()):
 `params.get(key, default, doc)` reads a parameter as a C++ component does (its type is the
-default's; the value is recorded in the run's params and unknown keys are rejected), and `ctx`
+default's; `at_least=`, `greater_than=`, `at_most=`, `less_than=` declare a range; the value is
+recorded in the run's params and unknown keys are rejected), and `ctx`
 holds the run's `seed` and `threads`. Cells are ids y * width + x (ctx.map.cell(x, y),
 ctx.map.xy(cell)). Every solution is validated like any planner's.
 
@@ -230,10 +231,7 @@ def _factory(role, cls):
         ctx = Context(*ctx)
         if role == "planner":
             max_steps = params.get("max_steps", int(getattr(cls, "max_steps", 10000)),
-                                   "step limit before giving up")
-            if max_steps < 1:
-                from mapfbench._core import Error
-                raise Error("%s: max_steps must be positive" % params.owner)
+                                   "step limit before giving up", at_least=1)
             return _Planner(_construct(cls, params, ctx), max_steps)
         return _ADAPTERS[role](_construct(cls, params, ctx))
     return make

@@ -18,11 +18,13 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 
 #include "bindings.hpp"
 #include "mapfbench/error.hpp"
 #include "mapfbench/online_planner.hpp"
+#include "mapfbench/param_range.hpp"
 #include "mapfbench/params.hpp"
 #include "mapfbench/registry.hpp"
 #include "planners/fhhf/conflict_resolver.hpp"
@@ -445,15 +447,51 @@ struct ParamsView {
   }
 };
 
-py::object params_get(ParamsView& v, const std::string& key, py::handle def,
-                      const std::string& doc) {
+// A range from the keyword arguments of Params.get (at_least=, greater_than=, at_most=,
+// less_than=), as a C++ component declares one.
+template <class T>
+std::optional<ParamRange<T>> range_of(const std::string& key, py::handle at_least,
+                                      py::handle greater_than, py::handle at_most,
+                                      py::handle less_than) {
+  if (at_least.is_none() && greater_than.is_none() && at_most.is_none() && less_than.is_none())
+    return std::nullopt;
+  if (!at_least.is_none() && !greater_than.is_none())
+    throw Error("parameter '" + key + "': give at_least or greater_than, not both");
+  if (!at_most.is_none() && !less_than.is_none())
+    throw Error("parameter '" + key + "': give at_most or less_than, not both");
+  auto bound = [&](py::handle h) -> std::optional<T> {
+    if (h.is_none()) return std::nullopt;
+    return h.cast<T>();
+  };
+  const py::handle lo = at_least.is_none() ? greater_than : at_least;
+  const py::handle hi = at_most.is_none() ? less_than : at_most;
+  return ParamRange<T>::open(bound(lo), !greater_than.is_none(), bound(hi), !less_than.is_none());
+}
+
+py::object params_get(ParamsView& v, const std::string& key, py::handle def, const std::string& doc,
+                      py::handle at_least, py::handle greater_than, py::handle at_most,
+                      py::handle less_than) {
   Params& p = v.get();
-  if (py::isinstance<py::bool_>(def)) return py::bool_(p.get<bool>(key, def.cast<bool>(), doc));
-  if (py::isinstance<py::int_>(def)) return py::int_(p.get<int64_t>(key, def.cast<int64_t>(), doc));
-  if (py::isinstance<py::float_>(def))
+  const bool ranged =
+      !(at_least.is_none() && greater_than.is_none() && at_most.is_none() && less_than.is_none());
+  if (py::isinstance<py::bool_>(def)) {
+    if (ranged) throw Error(p.owner() + ": parameter '" + key + "': a bool takes no range");
+    return py::bool_(p.get<bool>(key, def.cast<bool>(), doc));
+  }
+  if (py::isinstance<py::int_>(def)) {
+    if (const auto r = range_of<int64_t>(key, at_least, greater_than, at_most, less_than))
+      return py::int_(p.get<int64_t>(key, def.cast<int64_t>(), doc, *r));
+    return py::int_(p.get<int64_t>(key, def.cast<int64_t>(), doc));
+  }
+  if (py::isinstance<py::float_>(def)) {
+    if (const auto r = range_of<double>(key, at_least, greater_than, at_most, less_than))
+      return py::float_(p.get<double>(key, def.cast<double>(), doc, *r));
     return py::float_(p.get<double>(key, def.cast<double>(), doc));
-  if (py::isinstance<py::str>(def))
+  }
+  if (py::isinstance<py::str>(def)) {
+    if (ranged) throw Error(p.owner() + ": parameter '" + key + "': a str takes no range");
     return py::str(p.get<std::string>(key, def.cast<std::string>(), doc));
+  }
   throw Error(
       fmt::format("{}: the default of parameter '{}' must be a bool, int, float or str, "
                   "got {}",
@@ -641,7 +679,10 @@ void bind_components(py::module_& m) {
 
   py::class_<ParamsView>(m, "Params", "A component's parameters while it is being built")
       .def("get", &params_get, py::arg("key"), py::arg("default"), py::arg("doc") = "",
-           "the value of `key` (its type is the default's), recorded with the run")
+           py::kw_only(), py::arg("at_least") = py::none(), py::arg("greater_than") = py::none(),
+           py::arg("at_most") = py::none(), py::arg("less_than") = py::none(),
+           "the value of `key` (its type is the default's), recorded with the run; an int or "
+           "float may declare its range (at_least=1, less_than=1.0, ...)")
       .def(
           "has", [](ParamsView& v, const std::string& key) { return v.get().has(key); },
           py::arg("key"))
@@ -658,6 +699,9 @@ void bind_components(py::module_& m) {
     return out;
   });
   m.def("_unregister_all", [] {
+    // At exit with a run still going in another thread, the registrations stay: their Python
+    // objects are then let go without the interpreter (PyRef), never touched after it.
+    if (active_runs() > 0) return;
     const auto all = python_registrations();
     for (const auto& [k, v] : all) unregister_component(k.role, k.name);
   });

@@ -16,6 +16,7 @@
 #include "mapfbench/harness/sweep_config.hpp"
 #include "mapfbench/harness/sweep_plan.hpp"
 #include "mapfbench/harness/sweep_runner.hpp"
+#include "mapfbench/param_range.hpp"
 
 namespace mapfbench::python {
 
@@ -23,13 +24,21 @@ namespace {
 
 std::string path_text(py::handle p) { return py::str(py::module_::import("os").attr("fspath")(p)); }
 
+// The CLI's checks of --agents, --threads, --time-limit, --step-time-limit, said the same way.
+template <class T>
+void check_option(const char* name, T value, const ParamRange<T>& range) {
+  if (!range.contains(value))
+    throw Error(fmt::format("{}: expects {}, got {}", name, range.expects(), value));
+}
+
 py::tuple solve(py::handle map, py::handle scen, int agents, const std::string& planner,
                 py::handle params, uint64_t seed, int threads, double time_limit,
-                const std::string& label, std::optional<InstanceView> instance) {
-  if (agents < 1) throw Error(fmt::format("agents must be at least 1, got {}", agents));
-  if (threads < 1) throw Error(fmt::format("threads must be at least 1, got {}", threads));
-  if (!(time_limit > 0))
-    throw Error(fmt::format("time_limit must be positive, got {}", time_limit));
+                std::optional<double> step_time_limit, const std::string& label,
+                std::optional<InstanceView> instance) {
+  check_option<int>("agents", agents, at_least(1));
+  check_option<int>("threads", threads, at_least(1));
+  check_option<double>("time_limit", time_limit, greater_than(0.0));
+  if (step_time_limit) check_option<double>("step_time_limit", *step_time_limit, greater_than(0.0));
   RunSpec spec;
   spec.planner = planner;
   spec.label = label;
@@ -37,6 +46,7 @@ py::tuple solve(py::handle map, py::handle scen, int agents, const std::string& 
   spec.seed = seed;
   spec.threads = threads;
   spec.time_limit_s = time_limit;
+  spec.step_time_limit_ms = step_time_limit;
   std::shared_ptr<const Instance> inst;
   if (instance) {
     inst = instance->instance;
@@ -168,7 +178,7 @@ py::dict run_sweep_py(SweepHandle& h, py::handle out_dir, int jobs, bool resume,
 void bind_run(py::module_& m) {
   m.def("_solve", &solve, py::arg("map"), py::arg("scen"), py::arg("agents"), py::arg("planner"),
         py::arg("params"), py::arg("seed"), py::arg("threads"), py::arg("time_limit"),
-        py::arg("label"), py::arg("instance"));
+        py::arg("step_time_limit"), py::arg("label"), py::arg("instance"));
   m.def("_catalog", [] { return to_python(component_catalog()); });
   m.def(
       "git_revision", [] { return std::string(git_revision()); },

@@ -112,12 +112,14 @@ class Legends(unittest.TestCase):
             seen = legend_texts(load_results(SAMPLE), d)
         stem = "tnbe_%s" % MAPS[0]
         self.assertIn(stem, seen)
+        self.assertIn("success_rate_%s" % MAPS[0], seen)
         for name, texts in seen.items():
-            if name.startswith("success_rate"):
-                continue  # bars annotated with their run counts instead
             self.assertTrue(texts, name)
             for t in texts:
-                self.assertRegex(t, r"\(n=\d+(–\d+)?\)$", "%s: %s" % (name, t))
+                # instances per point; the success rates count runs
+                pattern = (r"\(\d+(–\d+)? runs per N\)$" if name.startswith("success_rate")
+                           else r"\(n=\d+(–\d+)?\)$")
+                self.assertRegex(t, pattern, "%s: %s" % (name, t))
         # LaCAM*'s two matched copies of each of the 3 instances per N are 3 observations.
         self.assertIn("LaCAM* (n=3)", seen[stem])
         self.assertIn("H=5 (n=2–3)", seen[stem])  # one of its runs failed

@@ -4,6 +4,7 @@ count, a whole online planner in Python is validated like every planner, errors 
 component, and registrations stay in this process."""
 
 import json
+import math
 import subprocess
 import sys
 import threading
@@ -68,6 +69,31 @@ class GreedyResolver(mapfbench.Resolver):
                 paths[i, k] = v
                 c = v
         return paths
+
+
+class Enlarge(mapfbench.CongestionModule):
+    """releases committed agents near a failed group (Python twin of enlarge)"""
+
+    def __init__(self, params, ctx):
+        self.max_rounds = params.get("max_rounds", 3, "rounds before the fallback", at_least=0)
+        self.radius = params.get("radius", 2, "release radius of the first round", at_least=0)
+        self.growth = params.get("growth", 2.0, "radius factor per round", at_least=1.0)
+
+    def enlarge(self, ctx, round, group, committed, paths):
+        if round >= self.max_rounds:
+            return None
+        r = int(math.floor(self.radius * self.growth ** round + 0.5))  # lround, as C++
+        depth = {int(ctx.current[a]): 0 for a in group}
+        frontier = list(depth)
+        for c in frontier:  # breadth first: the list grows while it is walked
+            if depth[c] < r:
+                for v in ctx.neighbors(c):
+                    if v not in depth:
+                        depth[v] = depth[c] + 1
+                        frontier.append(v)
+        released = [a for a in np.flatnonzero(committed)
+                    if int(paths[a, 0]) in depth or int(paths[a, 1]) in depth]
+        return sorted(set(group.tolist()) | set(int(a) for a in released))
 
 
 class Registered(unittest.TestCase):
@@ -148,7 +174,7 @@ class PythonResolver(Registered):
             mapfbench.solve(EMPTY_MAP, EMPTY_SCEN, 4, "fhhf",
                             {"resolver": "py_greedy", "resolver.speed": 2})
         with self.assertRaisesRegex(mapfbench.Error, r"parameter 'resolver.wait_first' expects "
-                                                     r"bool, got 'often'"):
+                                                     r"a bool, got 'often'"):
             mapfbench.solve(EMPTY_MAP, EMPTY_SCEN, 4, "fhhf",
                             {"resolver": "py_greedy", "resolver.wait_first": "often"})
         listed = next(c for c in mapfbench.components("resolver") if c["name"] == "py_greedy")
@@ -171,6 +197,36 @@ class PythonResolver(Registered):
         self.assertRegex(r.record["error"], r"^planner threw: resolver 'py_teleport': agent \d+ "
                                             r"(jumps from \(\d+,\d+\) to \(\d+,\d+\) at offset 1|"
                                             r"is on a blocked)")
+
+
+class PythonCongestion(Registered):
+    def test_same_solution_as_its_cpp_twin(self):
+        with mapfbench.register("congestion", "py_enlarge", Enlarge):
+            for params in ({}, {"max_rounds": 5, "radius": 1, "growth": 1.5}):
+                cpp = mapfbench.solve(WAREHOUSE_MAP, WAREHOUSE_SCEN, 150, "fhhf",
+                                      {"horizon": 5, "congestion": dict(params, name="enlarge")},
+                                      seed=4, threads=2)
+                py = mapfbench.solve(WAREHOUSE_MAP, WAREHOUSE_SCEN, 150, "fhhf",
+                                     {"horizon": 5, "congestion": dict(params, name="py_enlarge")},
+                                     seed=4, threads=2)
+                self.assertTrue(cpp.record["success"], cpp.record["error"])
+                # The congestion module was used, so the comparison says something.
+                self.assertGreater(cpp.record["stats"]["congestion_rounds"], 0)
+                for key in ("congestion_events", "congestion_rounds", "fallbacks"):
+                    self.assertEqual(py.record["stats"][key], cpp.record["stats"][key], key)
+                np.testing.assert_array_equal(py.solution, cpp.solution)
+                self.assertEqual(py.record["components"]["congestion"], "py_enlarge")
+
+    def test_an_enlarged_group_that_drops_a_member_is_an_error(self):
+        class Dropper(mapfbench.CongestionModule):
+            def enlarge(self, ctx, round, group, committed, paths):
+                return group[1:] if round == 0 else None
+
+        with mapfbench.register("congestion", "py_dropper", Dropper):
+            r = mapfbench.solve(WAREHOUSE_MAP, WAREHOUSE_SCEN, 150, "fhhf",
+                                {"horizon": 5, "congestion": "py_dropper"}, seed=4)
+        self.assertRegex(r.record["error"] or "", r"^planner threw: congestion 'py_dropper': "
+                                                  r"enlarge\(\) dropped agent \d+ from the group$")
 
 
 class CallsAndErrors(Registered):
@@ -204,6 +260,30 @@ class CallsAndErrors(Registered):
             ok = mapfbench.solve(EMPTY_MAP, EMPTY_SCEN, 4, "fhhf",
                                  {"grouper": "py_picky", "grouper.size": 3})
             self.assertTrue(ok.record["success"])
+
+    def test_a_declared_range_is_checked_and_listed_as_for_cpp_components(self):
+        class Banded(ConflictComponents):
+            def __init__(self, params, ctx):
+                self.band = params.get("band", 4, "rows per band", at_least=1)
+                self.share = params.get("share", 0.5, "a fraction", greater_than=0.0,
+                                        at_most=1.0)
+
+        with mapfbench.register("grouper", "py_banded", Banded):
+            listed = next(c for c in mapfbench.components("grouper") if c["name"] == "py_banded")
+            self.assertEqual([(p["key"], p["range"]) for p in listed["params"]],
+                             [("band", ">= 1"), ("share", "in (0, 1]")])
+            with self.assertRaises(mapfbench.Error) as e:
+                mapfbench.solve(EMPTY_MAP, EMPTY_SCEN, 4, "fhhf",
+                                {"grouper": "py_banded", "grouper.band": 0})
+            self.assertEqual(str(e.exception), "params['grouper.band']: planner 'fhhf': parameter "
+                                               "'grouper.band' expects an int >= 1, got 0")
+            with self.assertRaisesRegex(mapfbench.Error, r"'grouper.share' expects a float in "
+                                                         r"\(0, 1\], got 1.5"):
+                mapfbench.solve(EMPTY_MAP, EMPTY_SCEN, 4, "fhhf",
+                                {"grouper": "py_banded", "grouper.share": 1.5})
+            r = mapfbench.solve(EMPTY_MAP, EMPTY_SCEN, 4, "fhhf",
+                                {"grouper": "py_banded", "grouper.band": 2})
+            self.assertEqual(r.record["params"]["grouper.band"], 2)
 
     def test_a_partition_that_loses_an_agent_is_an_error(self):
         class Lossy(mapfbench.Grouper):

@@ -109,8 +109,11 @@ class Arguments(unittest.TestCase):
             mapfbench.solve(EMPTY_MAP, EMPTY_SCEN, 4)
         with self.assertRaises(TypeError):
             mapfbench.solve(EMPTY_MAP, planner="pibt")
-        with self.assertRaisesRegex(mapfbench.Error, "threads must be at least 1, got 0"):
+        # As the CLI says it of --threads and --time-limit.
+        with self.assertRaisesRegex(mapfbench.Error, r"^threads: expects an int >= 1, got 0$"):
             mapfbench.solve(EMPTY_MAP, EMPTY_SCEN, 4, "pibt", threads=0)
+        with self.assertRaisesRegex(mapfbench.Error, r"^time_limit: expects a float > 0, got -1$"):
+            mapfbench.solve(EMPTY_MAP, EMPTY_SCEN, 4, "pibt", time_limit=-1)
         with self.assertRaisesRegex(mapfbench.Error, r"params\['swap'\]: None is not a parameter"):
             mapfbench.solve(EMPTY_MAP, EMPTY_SCEN, 4, "pibt", {"swap": None})
 

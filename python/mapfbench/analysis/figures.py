@@ -336,8 +336,11 @@ class Figures:
                     xs.append(i + (j - (len(keys) - 1) / 2.0) * width)
                     ys.append(100.0 * float(group["ok"].mean()))
                     ns.append(len(group))
+            lo, hi = min(ns), max(ns)
+            runs = "%d" % lo if lo == hi else "%d–%d" % (lo, hi)
             bars = ax.bar(xs, ys, width=width * 0.9, color=colors[key],
-                          label=series_name(paper.pretty(label), horizon, multiple))
+                          label="%s (%s runs per N)" % (series_name(paper.pretty(label), horizon,
+                                                                    multiple), runs))
             for bar, y, n in zip(bars, ys, ns):
                 if y < 100.0:
                     ax.annotate("%.0f%%\n(%d runs)" % (y, n),
@@ -367,7 +370,8 @@ def make_figures(df, out_dir, online=None, baseline=None, level=0.95, source="in
     with plt.rc_context(STYLE):
         if online is not None and baseline is not None:
             print("figures: %s against %s" % (online, baseline), file=sys.stderr)
-            for ms in paper.paper_summaries(df, online, baseline, level, method):
+            summaries = paper.paper_summaries(df, online, baseline, level, method)
+            for ms in summaries:
                 paper.warn_pairing(ms, online, baseline)
                 colors = series_colors(ms.series())
                 if len(ms.baseline):
@@ -379,8 +383,7 @@ def make_figures(df, out_dir, online=None, baseline=None, level=0.95, source="in
                 figs.soc_paper(ms, online, baseline, colors)
                 figs.step_times(ms.map_name, ms.cells, colors, ms.series_label,
                                 paper.pretty(online))
-            maps_done = set(ms.map_name for ms in paper.paper_summaries(df, online, baseline,
-                                                                         level, method))
+            maps_done = set(ms.map_name for ms in summaries)
         else:
             print("figures: no %s in the results; the absolute figures of every planner"
                   % ("online planner" if online is None else "baseline"), file=sys.stderr)
