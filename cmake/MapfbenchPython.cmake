@@ -47,7 +47,15 @@ endif()
 
 if(MAPFBENCH_BUILD_PYTHON)
   # The headers of the same interpreter: the extension is built for it and nothing else.
-  find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(Python3 3.8 COMPONENTS Interpreter Development.Module)
+  if(NOT Python3_Interpreter_FOUND)
+    message(FATAL_ERROR "No Python 3 interpreter found for the bindings and the tests; install "
+                        "python3, pass -DPython3_EXECUTABLE=..., or -DMAPFBENCH_BUILD_PYTHON=OFF")
+  elseif(NOT Python3_Development.Module_FOUND)
+    message(FATAL_ERROR "The Python bindings need the headers of ${Python3_EXECUTABLE} (Debian: "
+                        "python3-dev); install them, choose another interpreter with "
+                        "-DPython3_EXECUTABLE=..., or configure with -DMAPFBENCH_BUILD_PYTHON=OFF")
+  endif()
 elseif(MAPFBENCH_BUILD_TESTS)
   find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
 else()
