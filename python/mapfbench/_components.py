@@ -52,7 +52,7 @@ class Resolver:
     """FHHF stage 4: plan one group for H steps around the committed agents; may fail.
 
     resolve(ctx, group, committed) gets the group's agent ids and the committed agents'
-    reservations (committed.move_allowed(from_cell, to_cell, k), committed.holder(cell, k)) and
+    reservations (committed.move_allowed(from_cell, to_cell, k), committed.occupant(cell, k)) and
     returns None when it cannot, else an array (len(group), H + 1) of cell ids (or
     (len(group), H + 1, 2) of (x, y)): row i is group[i]'s path, starting at its current cell,
     unit moves, no conflict with the committed agents or within the group (checked).

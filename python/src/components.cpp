@@ -121,8 +121,8 @@ struct StageView {
 };
 
 struct ReservationView {
-  const fhhf::ReservationTable* table = nullptr;
-  const fhhf::ReservationTable& get() const {
+  const kernels::HorizonReservationTable* table = nullptr;
+  const kernels::HorizonReservationTable& get() const {
     if (table == nullptr) dead_view("reservation table");
     return *table;
   }
@@ -134,7 +134,7 @@ class CallViews {
   CallViews(const fhhf::StageContext& ctx, std::shared_ptr<const Grid>& grid_cache) {
     stage_ = py::cast(StageView{&ctx, &grid_cache});
   }
-  py::object reservations(const fhhf::ReservationTable& table) {
+  py::object reservations(const kernels::HorizonReservationTable& table) {
     reservations_ = py::cast(ReservationView{&table});
     return reservations_;
   }
@@ -251,7 +251,7 @@ class ResolverAdapter final : public fhhf::ConflictResolver {
   explicit ResolverAdapter(std::unique_ptr<PyComponent> py) : py_(std::move(py)) {}
 
   bool resolve(const fhhf::StageContext& ctx, std::span<const int> group,
-               const fhhf::ReservationTable& committed, fhhf::PathTable& paths) override {
+               const kernels::HorizonReservationTable& committed, fhhf::PathTable& paths) override {
     bool ok = false;
     py_->call([&](const py::object& obj) {
       CallViews views(ctx, grid_);
@@ -277,7 +277,7 @@ class ResolverAdapter final : public fhhf::ConflictResolver {
   // passable cells, no conflict with the committed agents or among the group. FHHF's final
   // step check would catch a bad path only as a fallback; here the author learns which.
   void check(const fhhf::StageContext& ctx, std::span<const int> group,
-             const fhhf::ReservationTable& committed, const Cells& cells) const {
+             const kernels::HorizonReservationTable& committed, const Cells& cells) const {
     const std::string& what = py_->what();
     const Grid& g = *ctx.grid;
     const int w = ctx.horizon + 1;
@@ -673,8 +673,8 @@ void bind_components(py::module_& m) {
           py::arg("from_cell"), py::arg("to_cell"), py::arg("k"),
           "may an agent move from -> to arriving at offset k (1..H)?")
       .def(
-          "holder",
-          [](const ReservationView& v, int32_t cell, int k) { return v.get().holder(cell, k); },
+          "occupant",
+          [](const ReservationView& v, int32_t cell, int k) { return v.get().occupant(cell, k); },
           py::arg("cell"), py::arg("k"), "the committed agent at cell at offset k, or -1");
 
   py::class_<ParamsView>(m, "Params", "A component's parameters while it is being built")
