@@ -126,8 +126,9 @@ bool FhhfPlanner::fits_committed(std::span<const int> group) const {
 }
 
 // One timestep: the paper's stages ① to ⑥ in order, each timed for the statistics.
-const Config& FhhfPlanner::step(const Budget& /*budget*/) {
+const Config& FhhfPlanner::step(const Budget& budget) {
   std::array<double, kNumStages> ms{};
+  step_budget_ = &budget;
   auto t0 = Clock::now();
   priorities_.advance(current_, goals_);
   const StageContext ctx = context();
@@ -144,6 +145,7 @@ const Config& FhhfPlanner::step(const Budget& /*budget*/) {
   execute_first_step(gave_up);  // ⑥
   ms[kMerge] = ms_since(t0);
   record_stage_times(ms);
+  step_budget_ = nullptr;
   return current_;
 }
 
@@ -254,10 +256,13 @@ void FhhfPlanner::resolve_groups(const StageContext& ctx) {
 
 // ⑤ Congestion: failed groups enlarged and retried one by one (each retry sees everything
 // committed so far), bounded by the module. False when it gave up: the step is the fallback's.
+// The step's deadline (a per-step time limit) also ends it, before each group and each round:
+// on a crowded map this is the costliest stage, and the fallback's step is valid at any time.
 bool FhhfPlanner::relieve_congestion(const StageContext& ctx) {
   const int G = groups_.size();
   for (int g = 0; g < G; ++g) {
     if (group_ok_[size_t(g)]) continue;
+    if (step_deadline_passed()) return false;
     ++totals_.congestion_events;
     const auto members = groups_.group(g);
     failed_group_.assign(members.begin(), members.end());
@@ -273,6 +278,12 @@ void FhhfPlanner::execute_first_step(bool fallback) {
   ++t_;
 }
 
+bool FhhfPlanner::step_deadline_passed() {
+  if (step_budget_ == nullptr || !step_budget_->expired()) return false;
+  ++totals_.deadline_gave_up;
+  return true;
+}
+
 void FhhfPlanner::record_stage_times(const std::array<double, kNumStages>& ms) {
   ++totals_.steps;
   for (int s = 0; s < kNumStages; ++s) {
@@ -283,6 +294,7 @@ void FhhfPlanner::record_stage_times(const std::array<double, kNumStages>& ms) {
 
 bool FhhfPlanner::resolve_failed_group(const StageContext& ctx, std::vector<int>& group) {
   for (int round = 0;; ++round) {
+    if (round > 0 && step_deadline_passed()) return false;
     if (!congestion_->enlarge(ctx, round, group, committed_, paths_)) return false;
     ++totals_.congestion_rounds;
     bool released = false;
@@ -363,6 +375,7 @@ Json FhhfPlanner::stats() const {
   j["congestion_rounds"] = totals_.congestion_rounds;
   j["commit_conflicts"] = totals_.commit_conflicts;
   j["fallbacks"] = totals_.fallbacks;
+  j["deadline_fallbacks"] = totals_.deadline_gave_up;
   j["stage_ms_mean"] = stage_mean;
   j["stage_ms_max"] = stage_max;
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;

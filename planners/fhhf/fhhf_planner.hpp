@@ -62,6 +62,7 @@ class FhhfPlanner final : public OnlinePlanner {
   bool resolve_failed_group(const StageContext& ctx, std::vector<int>& group);
   void fallback_step();
   bool merge_first_step();
+  bool step_deadline_passed();  // counts the give-ups it causes
 
   // Parameters and components.
   uint64_t seed_;
@@ -99,6 +100,8 @@ class FhhfPlanner final : public OnlinePlanner {
   GroupList groups_;
   std::vector<uint8_t> group_ok_;
   std::vector<int> failed_group_;
+  // The budget of the step in progress (set by step()): stage ⑤ gives up at its deadline.
+  const Budget* step_budget_ = nullptr;
   std::vector<int> order_;
 
   // Statistics since reset().
@@ -114,6 +117,7 @@ class FhhfPlanner final : public OnlinePlanner {
     int64_t congestion_rounds = 0;
     int64_t commit_conflicts = 0;  // solved groups that clashed with an earlier group
     int64_t fallbacks = 0;         // steps taken by the one-step PIBT fallback
+    int64_t deadline_gave_up = 0;  // of which because the step's deadline came in stage ⑤
     std::array<double, kNumStages> stage_ms{};
     std::array<double, kNumStages> stage_ms_max{};
   } totals_;

@@ -79,5 +79,36 @@ TEST(FhhfScenario, CorridorDeadlockIsResolvedByTheCongestionModule) {
     ASSERT_FALSE(checker.check(none.result.solution[t], none.result.solution[t + 1], int(t)));
 }
 
+TEST(FhhfScenario, APassedStepDeadlineEndsTheCongestionStageWithAValidFallback) {
+  // The corridor deadlock above needs the congestion module. With the step's deadline already
+  // passed, the module gives up before its first group: the step is the one-step fallback's,
+  // still valid, and counted as a deadline fallback. Without a deadline it works as usual.
+  auto grid = grid_from_rows({"@@@@.@@@@", "@@@@.@@@@", "........."});
+  const Instance inst = make_instance(grid, {{0, 2}, {8, 2}, {4, 1}}, {{8, 2}, {0, 2}, {4, 1}});
+  TransitionChecker checker(*grid);
+  for (const bool passed : {true, false}) {
+    SCOPED_TRACE(passed ? "deadline passed" : "no deadline");
+    auto planner = make_fhhf({{"horizon", "5"}, {"congestion", "enlarge"}});
+    planner->reset(inst);
+    const Budget budget = passed ? Budget::milliseconds(0) : Budget::unlimited();
+    ASSERT_EQ(budget.expired(), passed);
+    for (int t = 0; t < 12; ++t) {
+      const Config before = planner->current();
+      const Config& after = planner->step(budget);
+      ASSERT_FALSE(checker.check(before, after, t)) << "t=" << t;
+    }
+    const Json stats = planner->stats();
+    if (passed) {
+      // Every step that needed the module was the fallback's, before any enlargement.
+      EXPECT_GT(stats["deadline_fallbacks"].get<int>(), 0) << stats.dump();
+      EXPECT_EQ(stats["deadline_fallbacks"], stats["fallbacks"]) << stats.dump();
+      EXPECT_EQ(stats["congestion_rounds"].get<int>(), 0) << stats.dump();
+    } else {
+      EXPECT_GT(stats["congestion_events"].get<int>(), 0) << stats.dump();
+      EXPECT_EQ(stats["deadline_fallbacks"].get<int>(), 0) << stats.dump();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mapfbench::fhhf
