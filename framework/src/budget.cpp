@@ -2,8 +2,30 @@
 #include "mapfbench/budget.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "mapfbench/error.hpp"
 
 namespace mapfbench {
+
+namespace {
+
+// `start` + `ms`, saturating, so no limit is undefined behaviour: one beyond what the clock's
+// ticks can hold (1e300 ms, +inf) is no deadline at all, a negative one is `start` itself. NaN
+// is an Error: a limit that is not a number is a bug upstream, not a budget.
+std::optional<Clock::time_point> after(Clock::time_point start, double ms) {
+  if (std::isnan(ms)) throw Error("budget: a time limit of NaN ms");
+  if (ms <= 0) return start;
+  // Half the clock's remaining range (about a century): far beyond any run, and far enough
+  // inside the tick type that the conversion below cannot round over its edge.
+  const double room_ms =
+      std::chrono::duration<double, std::milli>(Clock::time_point::max() - start).count() / 2;
+  if (!(ms < room_ms)) return std::nullopt;
+  return start +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(ms));
+}
+
+}  // namespace
 
 Budget::Budget() : shared_{std::make_shared<Shared>()} {}
 
@@ -11,8 +33,7 @@ Budget Budget::seconds(double s) { return milliseconds(s * 1000.0); }
 
 Budget Budget::milliseconds(double ms) {
   Budget b;
-  b.with_deadline(Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double, std::milli>(ms)));
+  if (const auto d = after(Clock::now(), ms)) b.with_deadline(*d);
   return b;
 }
 
@@ -32,14 +53,14 @@ Budget& Budget::with_max_steps(int steps) {
 }
 
 Budget& Budget::with_step_time_limit(double ms) {
+  if (std::isnan(ms)) throw Error("budget: a step time limit of NaN ms");
   step_time_limit_ms_ = std::min(step_time_limit_ms_, ms);
   return *this;
 }
 
 void Budget::begin_step(Clock::time_point start) {
   if (!has_step_time_limit()) return;
-  step_deadline_ = start + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double, std::milli>(step_time_limit_ms_));
+  step_deadline_ = after(start, step_time_limit_ms_);
 }
 
 Budget Budget::combined(const Budget& other) const {

@@ -1,6 +1,8 @@
 // MovingAI map parsing and the precomputed adjacency of a Grid.
 #include "mapfbench/grid.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +11,8 @@
 #include <sstream>
 
 #include "mapfbench/error.hpp"
+#include "mapfbench/line_reader.hpp"
+#include "mapfbench/param_range.hpp"
 
 namespace mapfbench {
 
@@ -19,15 +23,32 @@ bool blocked_char(char c) { return c == '@' || c == 'O' || c == 'T' || c == 'W';
 
 std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
-void strip_cr(std::string& line) {
-  if (!line.empty() && line.back() == '\r') line.pop_back();
+// Header lines are a keyword and a number; anything longer is not a MovingAI header.
+constexpr size_t kMaxHeaderLine = 4096;
+// Reserved up front at most (the rest grows with the rows actually read).
+constexpr size_t kReserveCells = size_t(1) << 22;
+
+std::vector<std::string> split_ws(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream ss(line);
+  std::string f;
+  while (ss >> f) out.push_back(f);
+  return out;
+}
+
+// A cell character as a message shows it: 'x', or its code when it would not print.
+std::string printable(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  if (u >= 0x20 && u < 0x7f) return std::string("'") + c + "'";
+  return fmt::format("0x{:02x}", unsigned(u));
 }
 
 }  // namespace
 
 Grid::Grid(int width, int height, std::vector<uint8_t> cells, std::string name)
     : width_(width), height_(height), name_(std::move(name)), passable_(std::move(cells)) {
-  if (width <= 0 || height <= 0 || passable_.size() != size_t(width) * size_t(height))
+  if (width <= 0 || height <= 0 || int64_t(width) * int64_t(height) > kMaxCells ||
+      passable_.size() != size_t(width) * size_t(height))
     throw Error("grid: size " + std::to_string(width) + "x" + std::to_string(height) +
                 " does not match its " + std::to_string(passable_.size()) + " cells");
   const int32_t n = size();
@@ -77,69 +98,79 @@ bool Grid::adjacent(int32_t a, int32_t b) const {
 }
 
 Grid Grid::parse(std::istream& in, const std::string& source) {
+  // Header lines are short; rows are bounded by the width once it is known.
+  LineReader lines(in, source, kMaxHeaderLine);
   std::string line;
-  int line_no = 0;
   auto next_line = [&](const char* what) {
-    if (!std::getline(in, line))
-      throw Error(source, line_no + 1, std::string("unexpected end of file, expected ") + what);
-    ++line_no;
-    strip_cr(line);
+    if (!lines.next(line))
+      throw Error(source, lines.line_number() + 1,
+                  std::string("unexpected end of file, expected ") + what);
   };
   auto header_value = [&](const char* key) {
     next_line(key);
-    std::istringstream ss(line);
-    std::string k, extra;
-    long v = 0;
-    if (!(ss >> k >> v) || k != key || (ss >> extra) || v <= 0 || v > 100000)
-      throw Error(source, line_no,
+    const auto f = split_ws(line);
+    if (f.size() != 2 || f[0] != key || !parse_number<int64_t>(f[1], at_least(1)).error.empty())
+      throw Error(source, lines.line_number(),
                   std::string("garbled header: expected '") + key + " <positive integer>', got '" +
                       line + "'");
-    return int(v);
+    return parse_number<int64_t>(f[1], at_least(1)).value;
   };
 
   next_line("'type octile'");
   {
-    std::istringstream ss(line);
-    std::string k, v;
-    if (!(ss >> k >> v) || k != "type")
-      throw Error(source, line_no, "garbled header: expected 'type octile', got '" + line + "'");
+    const auto f = split_ws(line);
+    if (f.size() != 2 || f[0] != "type")
+      throw Error(source, lines.line_number(),
+                  "garbled header: expected 'type octile', got '" + line + "'");
   }
-  const int height = header_value("height");
-  const int width = header_value("width");
+  const int64_t h = header_value("height");
+  const int64_t w = header_value("width");
+  // Checked before a single cell is stored: a header may claim any size, the rows decide.
+  if (w > kMaxCells || h > kMaxCells || w * h > kMaxCells)
+    throw Error(source, lines.line_number(),
+                fmt::format("map is {} x {}{} cells; at most {} cells are supported", w, h,
+                            w > kMaxCells || h > kMaxCells ? "" : " = " + std::to_string(w * h),
+                            kMaxCells));
+  const int width = int(w), height = int(h);
   next_line("'map'");
   if (line != "map")
-    throw Error(source, line_no, "garbled header: expected 'map', got '" + line + "'");
+    throw Error(source, lines.line_number(), "garbled header: expected 'map', got '" + line + "'");
 
-  std::vector<uint8_t> cells(size_t(width) * size_t(height), 0);
+  // Cells are stored row by row as the rows arrive, so memory follows the input, not the header.
+  std::vector<uint8_t> cells;
   for (int y = 0; y < height; ++y) {
-    if (!std::getline(in, line))
+    lines.set_limit(size_t(width), "row " + std::to_string(y) + " has more than " +
+                                       std::to_string(width) + " cells, header says width " +
+                                       std::to_string(width));
+    if (!lines.next(line))
       throw Error(
-          source, line_no + 1,
+          source, lines.line_number() + 1,
           "map has " + std::to_string(y) + " rows, header says height " + std::to_string(height));
-    ++line_no;
-    strip_cr(line);
     if (int(line.size()) != width)
-      throw Error(source, line_no,
+      throw Error(source, lines.line_number(),
                   "row " + std::to_string(y) + " has " + std::to_string(line.size()) +
                       " cells, header says width " + std::to_string(width));
+    if (cells.empty()) cells.reserve(std::min<size_t>(size_t(w * h), kReserveCells));
     for (int x = 0; x < width; ++x) {
       const char c = line[size_t(x)];
       if (passable_char(c)) {
-        cells[size_t(y) * size_t(width) + size_t(x)] = 1;
-      } else if (!blocked_char(c)) {
-        throw Error(
-            source, line_no,
-            std::string("unknown cell character '") + c + "' at column " + std::to_string(x));
+        cells.push_back(1);
+      } else if (blocked_char(c)) {
+        cells.push_back(0);
+      } else {
+        throw Error(source, lines.line_number(),
+                    std::string("unknown cell character ") + printable(c) + " at column " +
+                        std::to_string(x));
       }
     }
   }
-  while (std::getline(in, line)) {
-    ++line_no;
-    strip_cr(line);
-    if (line.find_first_not_of(" \t") != std::string::npos)
-      throw Error(source, line_no,
+  // Anything after the rows must be blank; a long trailing line is still bounded.
+  lines.set_limit(kMaxHeaderLine + size_t(width),
                   "extra row after the " + std::to_string(height) + " rows the header announces");
-  }
+  while (lines.next(line))
+    if (line.find_first_not_of(" \t") != std::string::npos)
+      throw Error(source, lines.line_number(),
+                  "extra row after the " + std::to_string(height) + " rows the header announces");
   return Grid(width, height, std::move(cells), stem(source));
 }
 

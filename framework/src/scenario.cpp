@@ -7,8 +7,11 @@
 #include <istream>
 #include <ostream>
 #include <sstream>
+#include <tuple>
 
 #include "mapfbench/error.hpp"
+#include "mapfbench/line_reader.hpp"
+#include "mapfbench/param_range.hpp"
 
 namespace mapfbench {
 
@@ -23,17 +26,26 @@ std::vector<std::string> split_fields(const std::string& line) {
   return out;
 }
 
-int to_int(const std::string& s, const std::string& source, int line, const char* what) {
-  size_t pos = 0;
-  long v = 0;
-  try {
-    v = std::stol(s, &pos);
-  } catch (const std::exception&) {
-    pos = 0;
-  }
-  if (pos == 0 || pos != s.size())
+// A line is nine short fields; anything this long is not a scenario line.
+constexpr size_t kMaxLine = size_t(1) << 16;
+
+bool is_whole_number(const std::string& s) {
+  const size_t digits = !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+  return s.size() > digits && s.find_first_not_of("0123456789", digits) == std::string::npos;
+}
+
+// A field as an int in `range`: a non-number and an out-of-range number are told apart, and a
+// number is never truncated (4294967296 is not 0).
+int to_int(const std::string& s, const std::string& source, int line, const char* what,
+           const ParamRange<int>& range) {
+  if (!is_whole_number(s))
     throw Error(source, line, std::string("bad ") + what + " '" + s + "' (expected an integer)");
-  return int(v);
+  const ParsedNumber<int> n = parse_number<int>(s, range);
+  if (!n.error.empty())
+    throw Error(source, line,
+                fmt::format("{} {} is out of range ({})", what, s,
+                            n.error.substr(0, n.error.rfind(", got"))));
+  return n.value;
 }
 
 }  // namespace
@@ -41,19 +53,16 @@ int to_int(const std::string& s, const std::string& source, int line, const char
 Scenario Scenario::parse(std::istream& in, const std::string& source) {
   Scenario scen;
   scen.source = source;
+  LineReader lines(in, source, kMaxLine);
   std::string line;
-  int line_no = 0;
-  if (!std::getline(in, line)) throw Error(source, 1, "empty scenario file, expected 'version 1'");
-  ++line_no;
-  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (!lines.next(line)) throw Error(source, 1, "empty scenario file, expected 'version 1'");
   {
     auto f = split_fields(line);
     if (f.size() != 2 || f[0] != "version")
-      throw Error(source, line_no, "garbled header: expected 'version 1', got '" + line + "'");
+      throw Error(source, 1, "garbled header: expected 'version 1', got '" + line + "'");
   }
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (lines.next(line)) {
+    const int line_no = lines.line_number();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     const auto f = split_fields(line);
     if (f.size() < 9)
@@ -62,21 +71,24 @@ Scenario Scenario::parse(std::istream& in, const std::string& source) {
                       " fields, expected 9 (bucket map width height sx sy gx gy optimal)");
     ScenarioEntry e;
     e.line = line_no;
-    e.bucket = to_int(f[0], source, line_no, "bucket");
+    e.bucket = to_int(f[0], source, line_no, "bucket", at_least(0));
     e.map = f[1];
-    e.width = to_int(f[2], source, line_no, "width");
-    e.height = to_int(f[3], source, line_no, "height");
-    e.sx = to_int(f[4], source, line_no, "start x");
-    e.sy = to_int(f[5], source, line_no, "start y");
-    e.gx = to_int(f[6], source, line_no, "goal x");
-    e.gy = to_int(f[7], source, line_no, "goal y");
-    try {
-      size_t pos = 0;
-      e.optimal = std::stod(f[8], &pos);
-      if (pos != f[8].size()) throw std::invalid_argument("trailing");
-    } catch (const std::exception&) {
+    e.width = to_int(f[2], source, line_no, "width", at_least(1));
+    e.height = to_int(f[3], source, line_no, "height", at_least(1));
+    e.sx = to_int(f[4], source, line_no, "start x", at_least(0));
+    e.sy = to_int(f[5], source, line_no, "start y", at_least(0));
+    e.gx = to_int(f[6], source, line_no, "goal x", at_least(0));
+    e.gy = to_int(f[7], source, line_no, "goal y", at_least(0));
+    for (const auto& [what, x, y] :
+         {std::tuple{"start", e.sx, e.sy}, std::tuple{"goal", e.gx, e.gy}})
+      if (x >= e.width || y >= e.height)
+        throw Error(source, line_no,
+                    fmt::format("{} ({},{}) is outside the {}x{} map this line names", what, x, y,
+                                e.width, e.height));
+    const ParsedNumber<double> opt = parse_number<double>(f[8], at_least(0.0));
+    if (!opt.error.empty())
       throw Error(source, line_no, "bad optimal length '" + f[8] + "' (expected a number)");
-    }
+    e.optimal = opt.value;
     scen.entries.push_back(std::move(e));
   }
   return scen;

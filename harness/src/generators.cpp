@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <limits>
 #include <numeric>
 #include <queue>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "mapfbench/error.hpp"
@@ -39,7 +42,9 @@ Grid generate_random_map(int width, int height, double obstacle_ratio, uint64_t 
     throw Error("random map: obstacle ratio must be in [0, 1), got " +
                 std::to_string(obstacle_ratio));
   const size_t n = size_t(width) * size_t(height);
-  if (n > 100'000'000) throw Error("random map: too large (more than 10^8 cells)");
+  if (n > size_t(Grid::kMaxCells))
+    throw Error("random map: " + std::to_string(width) + " x " + std::to_string(height) +
+                " is too large (at most " + std::to_string(Grid::kMaxCells) + " cells)");
   // An exact obstacle count (like MovingAI's random-32-32-10), not a per-cell coin flip, so the
   // ratio in the name is the ratio in the map.
   const auto obstacles = size_t(std::llround(obstacle_ratio * double(n)));
@@ -55,11 +60,32 @@ Grid generate_random_map(int width, int height, double obstacle_ratio, uint64_t 
                   std::to_string(percent));
 }
 
-int WarehouseSpec::width() const {
-  return 2 + 2 * resolved_border() + shelf_cols * shelf_length + (shelf_cols - 1) * corridor;
+namespace {
+
+// Sums of products of int fields, saturating at INT64_MAX: a spec of huge fields is too large,
+// never a wrapped-around small one.
+int64_t sat(std::initializer_list<std::pair<int64_t, int64_t>> terms) {
+  int64_t sum = 0;
+  for (const auto& [a, b] : terms) {
+    int64_t p = 0;
+    if (__builtin_mul_overflow(a, b, &p) || __builtin_add_overflow(sum, p, &sum))
+      return std::numeric_limits<int64_t>::max();
+  }
+  return sum;
 }
 
-int WarehouseSpec::height() const { return 2 + corridor + shelf_rows * (shelf_width + corridor); }
+}  // namespace
+
+int64_t WarehouseSpec::width() const {
+  return sat({{2, 1},
+              {2, resolved_border()},
+              {shelf_cols, shelf_length},
+              {int64_t(shelf_cols) - 1, corridor}});
+}
+
+int64_t WarehouseSpec::height() const {
+  return sat({{2, 1}, {corridor, 1}, {shelf_rows, int64_t(shelf_width) + corridor}});
+}
 
 std::string WarehouseSpec::name() const {
   return "warehouse-" + std::to_string(shelf_cols) + "-" + std::to_string(shelf_rows) + "-" +
@@ -100,10 +126,12 @@ Grid generate_warehouse_map(const WarehouseSpec& spec) {
       spec.shelf_width <= 0 || spec.corridor <= 0)
     throw Error("warehouse map: shelf counts, sizes and corridor must be positive");
   if (spec.border < -1) throw Error("warehouse map: border must be >= 0 (or -1 for the default)");
-  const int w = spec.width(), h = spec.height();
-  if (int64_t(w) * int64_t(h) > 100'000'000)
-    throw Error("warehouse map: too large (more than 10^8 cells)");
-  const int border = spec.resolved_border();
+  const int64_t w64 = spec.width(), h64 = spec.height();
+  if (w64 > Grid::kMaxCells || h64 > Grid::kMaxCells || w64 * h64 > Grid::kMaxCells)
+    throw Error("warehouse map: " + std::to_string(w64) + " x " + std::to_string(h64) +
+                " is too large (at most " + std::to_string(Grid::kMaxCells) + " cells)");
+  const int w = int(w64), h = int(h64);
+  const int border = int(spec.resolved_border());  // fits: the map does
   std::vector<uint8_t> cells(size_t(w) * size_t(h), 1);
   auto block = [&](int x, int y) { cells[size_t(y) * size_t(w) + size_t(x)] = 0; };
   for (int x = 0; x < w; ++x) {

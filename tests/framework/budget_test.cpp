@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <thread>
+
+#include "mapfbench/error.hpp"
 
 namespace mapfbench {
 namespace {
@@ -70,6 +74,32 @@ TEST(Budget, AStepLimitBoundsTheDeadlineOnlyOnceAStepBegins) {
   other.with_step_time_limit(20);
   EXPECT_EQ(b.combined(other).step_time_limit_ms(), 20);
   EXPECT_EQ(other.combined(b).step_time_limit_ms(), 20);
+}
+
+TEST(Budget, LimitsBeyondTheClockSaturateAndNanIsRefused) {
+  // Converting 1e300 ms to the clock's integer ticks would overflow (undefined behaviour, which
+  // made such runs time out at once): beyond the clock's range is no deadline at all.
+  for (const double ms : {1e300, std::numeric_limits<double>::infinity(), 1e18}) {
+    const Budget b = Budget::milliseconds(ms);
+    EXPECT_FALSE(b.expired()) << ms;
+    EXPECT_FALSE(b.deadline().has_value()) << ms;
+  }
+  EXPECT_FALSE(Budget::seconds(1e300).expired());
+  // Far, but inside the range: a real deadline.
+  const Budget year = Budget::seconds(3.2e7);
+  ASSERT_TRUE(year.deadline().has_value());
+  EXPECT_GT(year.remaining_ms(), 3e10);
+  for (const double ms : {-1e300, -std::numeric_limits<double>::infinity()})
+    EXPECT_TRUE(Budget::milliseconds(ms).expired()) << ms;
+  EXPECT_THROW(Budget::milliseconds(std::nan("")), Error);
+  EXPECT_THROW(Budget::seconds(std::nan("")), Error);
+
+  Budget step = Budget::seconds(3600);
+  EXPECT_THROW(step.with_step_time_limit(std::nan("")), Error);
+  step.with_step_time_limit(1e300);
+  step.begin_step(Clock::now());
+  EXPECT_FALSE(step.expired());
+  EXPECT_GT(step.remaining_ms(), 1000.0);  // the run's deadline, not a wrapped step's
 }
 
 TEST(Budget, CancelIsSharedWithCopiesAndCombinations) {

@@ -72,6 +72,52 @@ TEST(Grid, ErrorsNameFileAndLine) {
             "bad.map:6: extra row after the 1 rows the header announces");
 }
 
+TEST(Grid, TheHeaderSizeIsCheckedBeforeAnyCellIsStored) {
+  // A header alone may claim any size: refused at once past the maximum, and below it the rows
+  // decide (no rows: an error right after the header, never a 10^8-cell allocation first).
+  EXPECT_EQ(parse_error("type octile\nheight 100000\nwidth 100000\nmap\n"),
+            "bad.map:3: map is 100000 x 100000 = 10000000000 cells; at most 100000000 cells are "
+            "supported");
+  EXPECT_EQ(parse_error("type octile\nheight 30000\nwidth 30000\nmap\n"),
+            "bad.map:3: map is 30000 x 30000 = 900000000 cells; at most 100000000 cells are "
+            "supported");
+  EXPECT_EQ(parse_error("type octile\nheight 4294967296\nwidth 3\nmap\n"),
+            "bad.map:3: map is 3 x 4294967296 cells; at most 100000000 cells are supported");
+  EXPECT_EQ(parse_error("type octile\nheight 10000\nwidth 10000\nmap\n"),
+            "bad.map:5: map has 0 rows, header says height 10000");
+  EXPECT_EQ(parse_error("type octile\nheight -3\nwidth 3\nmap\n"),
+            "bad.map:2: garbled header: expected 'height <positive integer>', got 'height -3'");
+  EXPECT_EQ(parse_error("type octile\nheight 99999999999999999999\nwidth 3\nmap\n"),
+            "bad.map:2: garbled header: expected 'height <positive integer>', got 'height "
+            "99999999999999999999'");
+}
+
+TEST(Grid, ARowLongerThanTheWidthStopsBeingRead) {
+  EXPECT_EQ(parse_error("type octile\nheight 1\nwidth 3\nmap\n" + std::string(1 << 20, '.')),
+            "bad.map:5: row 0 has more than 3 cells, header says width 3");
+  EXPECT_EQ(parse_error("type octile\nheight 1\nwidth 3\nmap\n.\x01.\n"),
+            "bad.map:5: unknown cell character 0x01 at column 1");
+}
+
+TEST(Grid, AcceptsAByteOrderMarkAndEveryLineEnding) {
+  const std::string rows = "type octile|height 2|width 3|map|.@.|...|";
+  for (const std::string eol : {"\n", "\r\n", "\r"}) {
+    std::string text = rows;
+    for (size_t p = text.find('|'); p != std::string::npos; p = text.find('|', p + eol.size()))
+      text.replace(p, 1, eol);
+    for (const std::string bom : {"", "\xEF\xBB\xBF"}) {
+      std::istringstream in(bom + text);
+      const Grid g = Grid::parse(in, "eol.map");
+      EXPECT_EQ(g.width(), 3);
+      EXPECT_EQ(g.height(), 2);
+      EXPECT_EQ(g.num_passable(), 5);
+    }
+  }
+  // A byte order mark anywhere but at the very start is a cell like any other.
+  EXPECT_EQ(parse_error("type octile\nheight 1\nwidth 3\nmap\n\xEF\xBB\xBF\n"),
+            "bad.map:5: unknown cell character 0xef at column 0");
+}
+
 TEST(Grid, MissingFileIsAnError) { EXPECT_THROW(Grid::load("/nonexistent/x.map"), Error); }
 
 }  // namespace

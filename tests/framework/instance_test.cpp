@@ -19,9 +19,9 @@ std::shared_ptr<const Grid> corridor() {
 
 std::string instance_error(std::shared_ptr<const Grid> grid, const std::string& lines, int agents) {
   std::istringstream in("version 1\n" + lines);
-  const Scenario scen = Scenario::parse(in, "s.scen");
   try {
-    Instance::from_scenario(grid, scen, agents);
+    // Parsing already refuses a coordinate outside the size the line names.
+    Instance::from_scenario(grid, Scenario::parse(in, "s.scen"), agents);
   } catch (const Error& e) {
     return e.what();
   }
@@ -58,9 +58,9 @@ TEST(Instance, StartOrGoalBlockedOrOutside) {
   EXPECT_EQ(instance_error(g, "0\tc.map\t7\t3\t0\t1\t6\t2\t6\n", 1),
             "s.scen:2: agent 0 goal (6,2) is on a blocked cell");
   EXPECT_EQ(instance_error(g, "0\tc.map\t7\t3\t0\t1\t6\t1\t6\n0\tc.map\t7\t3\t7\t1\t1\t1\t6\n", 2),
-            "s.scen:3: agent 1 start (7,1) is outside the map");
+            "s.scen:3: start (7,1) is outside the 7x3 map this line names");
   EXPECT_EQ(instance_error(g, "0\tc.map\t7\t3\t0\t1\t6\t-1\t6\n", 1),
-            "s.scen:2: agent 0 goal (6,-1) is outside the map");
+            "s.scen:2: goal y -1 is out of range (expects an int >= 0)");
 }
 
 TEST(Instance, DuplicateStartOrGoal) {

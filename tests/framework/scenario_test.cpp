@@ -87,6 +87,44 @@ TEST(Scenario, LineErrors) {
             "bad.scen:2: bad optimal length 'six' (expected a number)");
 }
 
+TEST(Scenario, NumbersAreRangeCheckedNeverTruncated) {
+  // 4294967296 used to wrap to 0: a start at (0, 2) on every map.
+  EXPECT_EQ(parse_error("version 1\n0\tm.map\t8\t8\t4294967296\t2\t5\t5\t3.4\n"),
+            "bad.scen:2: start x 4294967296 is out of range (expects an int in [0, 2147483647])");
+  EXPECT_EQ(parse_error("version 1\n0\tm.map\t8\t8\t4\t-2\t5\t5\t3.4\n"),
+            "bad.scen:2: start y -2 is out of range (expects an int >= 0)");
+  EXPECT_EQ(parse_error("version 1\n0\tm.map\t0\t8\t4\t2\t5\t5\t3.4\n"),
+            "bad.scen:2: width 0 is out of range (expects an int >= 1)");
+  EXPECT_EQ(parse_error("version 1\n-1\tm.map\t8\t8\t4\t2\t5\t5\t3.4\n"),
+            "bad.scen:2: bucket -1 is out of range (expects an int >= 0)");
+  EXPECT_EQ(parse_error("version 1\n0\tm.map\t8\t8\t4\t2\t5\t5\tnan\n"),
+            "bad.scen:2: bad optimal length 'nan' (expected a number)");
+  EXPECT_EQ(parse_error("version 1\n0\tm.map\t8\t8\t4\t2\t5\t5\t1e999\n"),
+            "bad.scen:2: bad optimal length '1e999' (expected a number)");
+}
+
+TEST(Scenario, ACoordinateOutsideTheLinesMapIsAnErrorNamingTheLine) {
+  EXPECT_EQ(parse_error("version 1\n0\tm.map\t8\t8\t4\t2\t5\t5\t3.4\n"
+                        "0\tm.map\t8\t8\t8\t2\t5\t5\t3.4\n"),
+            "bad.scen:3: start (8,2) is outside the 8x8 map this line names");
+  EXPECT_EQ(parse_error("version 1\n0\tm.map\t8\t8\t4\t2\t5\t8\t3.4\n"),
+            "bad.scen:2: goal (5,8) is outside the 8x8 map this line names");
+}
+
+TEST(Scenario, AcceptsAByteOrderMarkAndEveryLineEnding) {
+  for (const std::string eol : {"\n", "\r\n", "\r"})
+    for (const std::string bom : {"", "\xEF\xBB\xBF"}) {
+      std::istringstream in(bom + "version 1" + eol + "0\tm.map\t7\t3\t0\t1\t6\t1\t6" + eol + eol +
+                            "1\tm.map\t7\t3\t6\t1\t0\t1\t6.5" + eol);
+      const Scenario s = Scenario::parse(in, "eol.scen");
+      ASSERT_EQ(s.entries.size(), 2u);
+      EXPECT_EQ(s.entries[1].line, 4);
+      EXPECT_EQ(s.entries[1].sx, 6);
+    }
+  EXPECT_EQ(parse_error("version 1\n" + std::string(1 << 17, '0')),
+            "bad.scen:2: line longer than 65536 bytes");
+}
+
 TEST(Scenario, MissingFileIsAnError) {
   try {
     Scenario::load("/nonexistent/x.scen");

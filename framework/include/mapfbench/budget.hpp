@@ -19,6 +19,8 @@ class Budget {
  public:
   Budget();
   static Budget unlimited() { return Budget(); }
+  // A deadline `s` (or `ms`) from now. Saturating: a limit beyond the clock's range (even +inf)
+  // is no deadline, a negative one has already expired; NaN throws Error.
   static Budget seconds(double s);
   static Budget milliseconds(double ms);
 
@@ -28,6 +30,7 @@ class Budget {
   // Online planners: the wall time one step may take. The framework's online loop hands step()
   // a copy whose deadline() also includes the end of the current step (begin_step), so a
   // planner checks one deadline; steps that take longer are counted by the harness as overruns.
+  // NaN throws Error; a limit beyond the clock's range gives steps no deadline.
   Budget& with_step_time_limit(double ms);
   // The tighter of both budgets; cancelling either cancels the result.
   Budget combined(const Budget& other) const;

@@ -13,11 +13,17 @@ namespace mapfbench {
 
 class Grid {
  public:
+  // The largest map (width x height) a Grid holds: cell ids stay far inside int32, and a map of
+  // this size needs a few GB with its adjacency. MovingAI's largest maps are near 10^6 cells.
+  static constexpr int64_t kMaxCells = 100'000'000;
+
   Grid() = default;
   // rows[y][x]; '.', 'G', 'S' are passable, '@', 'O', 'T', 'W' blocked.
   Grid(int width, int height, std::vector<uint8_t> cells, std::string name = "");
 
-  // Parses a MovingAI .map; errors name `source` and the line.
+  // Parses a MovingAI .map (any line ending, an optional UTF-8 byte order mark); errors name
+  // `source` and the line. The header's size is checked against kMaxCells and against the rows
+  // before any cell is stored.
   static Grid parse(std::istream& in, const std::string& source);
   static Grid load(const std::string& path);
   void write(std::ostream& out) const;

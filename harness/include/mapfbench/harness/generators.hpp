@@ -27,9 +27,9 @@ struct WarehouseSpec {
   int corridor = 1;       // free cells between blocks, and above the first / below the last row
   int border = -1;        // free columns left and right of the shelves; -1: 25 * corridor
 
-  int resolved_border() const { return border >= 0 ? border : 25 * corridor; }
-  int width() const;
-  int height() const;
+  int64_t resolved_border() const { return border >= 0 ? border : 25 * int64_t(corridor); }
+  int64_t width() const;  // 64-bit: a spec may describe a map too large for a Grid
+  int64_t height() const;
   // "warehouse-10-20-10-2-1" (the border is not part of MovingAI's names).
   std::string name() const;
   // Parses a MovingAI warehouse name; throws Error on anything else.
