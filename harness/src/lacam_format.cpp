@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <istream>
@@ -10,7 +11,9 @@
 #include <sstream>
 
 #include "mapfbench/error.hpp"
+#include "mapfbench/line_reader.hpp"
 #include "mapfbench/metrics.hpp"
+#include "mapfbench/param_range.hpp"
 
 namespace mapfbench {
 
@@ -18,6 +21,12 @@ namespace {
 
 void write_config(std::ostream& out, const Grid& g, const Config& c) {
   for (int32_t v : c) out << '(' << g.x(v) << ',' << g.y(v) << "),";
+}
+
+std::string trimmed(const std::string& s) {
+  const size_t b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
 // Parses "(x,y),(x,y)," into cells; returns false on any malformed tuple.
@@ -40,27 +49,39 @@ bool parse_config(const std::string& s, const Grid& g, Config& out, std::string&
     }
     const std::string inner = s.substr(i + 1, close - i - 1);
     const size_t comma = inner.find(',');
-    int x = 0, y = 0;
-    try {
-      size_t p1 = 0, p2 = 0;
-      if (comma == std::string::npos) throw std::invalid_argument("no comma");
-      x = std::stoi(inner.substr(0, comma), &p1);
-      y = std::stoi(inner.substr(comma + 1), &p2);
-      if (p1 != comma || p2 != inner.size() - comma - 1) throw std::invalid_argument("junk");
-    } catch (const std::exception&) {
+    // Coordinates as ints, never truncated: (4294967296,0) is outside every map, not (0,0).
+    const auto x = comma == std::string::npos
+                       ? ParsedNumber<int>{0, "no comma"}
+                       : parse_number<int>(trimmed(inner.substr(0, comma)), {});
+    const auto y = comma == std::string::npos
+                       ? ParsedNumber<int>{0, "no comma"}
+                       : parse_number<int>(trimmed(inner.substr(comma + 1)), {});
+    if (!x.error.empty() || !y.error.empty()) {
       why = "malformed tuple '(" + inner + ")'";
       return false;
     }
-    if (!g.inside(x, y)) {
-      why = fmt::format("cell ({},{}) is outside the {}x{} map", x, y, g.width(), g.height());
+    if (!g.inside(x.value, y.value)) {
+      why = fmt::format("cell ({},{}) is outside the {}x{} map", x.value, y.value, g.width(),
+                        g.height());
       return false;
     }
-    out.push_back(g.id(x, y));
+    out.push_back(g.id(x.value, y.value));
     i = close + 1;
     if (i < s.size() && s[i] == ',') ++i;
   }
   return true;
 }
+
+// A number in any spelling (so the message can say "out of range" rather than "not a number").
+bool looks_numeric(const std::string& s) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+// A solution line holds a tuple per agent; this bounds one line, not the file.
+constexpr size_t kMaxLine = size_t(1) << 27;
 
 }  // namespace
 
@@ -123,68 +144,68 @@ void save_lacam(const std::string& path, const Grid& grid, const LacamResult& re
 LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& source) {
   LacamResult r;
   std::string line, why;
-  int line_no = 0;
+  LineReader lines(in, source, kMaxLine);
   bool in_solution = false;
-  auto to_i64 = [&](const std::string& v, const std::string& key) {
-    try {
-      size_t pos = 0;
-      const long long x = std::stoll(v, &pos);
-      if (pos != v.size()) throw std::invalid_argument("junk");
-      return x;
-    } catch (const std::exception&) {
-      throw Error(source, line_no, "bad value '" + v + "' for " + key + " (expected a number)");
-    }
+  // Every number within its range: an out-of-range value is an error, never a wrapped one.
+  auto number = [&]<class T>(const std::string& v, const std::string& key,
+                             const ParamRange<T>& range) {
+    const ParsedNumber<T> n = parse_number<T>(trimmed(v), range);
+    if (n.error.empty()) return n.value;
+    if (!looks_numeric(trimmed(v)))
+      throw Error(source, lines.line_number(),
+                  "bad value '" + v + "' for " + key + " (expected a number)");
+    throw Error(source, lines.line_number(), key + ": " + n.error);
   };
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (lines.next(line)) {
     if (line.empty()) continue;
     if (in_solution) {
       const size_t colon = line.find(':');
       if (colon == std::string::npos)
-        throw Error(source, line_no, "expected 't:(x,y),...' in the solution, got '" + line + "'");
-      const long long t = to_i64(line.substr(0, colon), "the timestep");
-      if (t != static_cast<long long>(r.solution.size()))
-        throw Error(source, line_no,
+        throw Error(source, lines.line_number(),
+                    "expected 't:(x,y),...' in the solution, got '" + line + "'");
+      const int64_t t = number(line.substr(0, colon), "the timestep", at_least<int64_t>(0));
+      if (t != static_cast<int64_t>(r.solution.size()))
+        throw Error(source, lines.line_number(),
                     fmt::format("timestep {} out of order (expected {})", t, r.solution.size()));
       Config c;
-      if (!parse_config(line.substr(colon + 1), grid, c, why)) throw Error(source, line_no, why);
+      if (!parse_config(line.substr(colon + 1), grid, c, why))
+        throw Error(source, lines.line_number(), why);
       r.solution.push_back(std::move(c));
       continue;
     }
     const size_t eq = line.find('=');
     if (eq == std::string::npos)
-      throw Error(source, line_no, "expected key=value, got '" + line + "'");
+      throw Error(source, lines.line_number(), "expected key=value, got '" + line + "'");
     const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
     if (key == "agents")
-      r.agents = int(to_i64(value, key));
+      r.agents = number(value, key, at_least(0));
     else if (key == "map_file")
       r.map_file = value;
     else if (key == "solver")
       r.solver = value;
     else if (key == "solved")
-      r.solved = to_i64(value, key) != 0;
+      r.solved = number(value, key, ParamRange<int64_t>()) != 0;
     else if (key == "soc")
-      r.soc = to_i64(value, key);
+      r.soc = number(value, key, at_least<int64_t>(0));
     else if (key == "soc_lb")
-      r.soc_lb = to_i64(value, key);
+      r.soc_lb = number(value, key, at_least<int64_t>(0));
     else if (key == "makespan")
-      r.makespan = int(to_i64(value, key));
+      r.makespan = number(value, key, at_least(0));
     else if (key == "makespan_lb")
-      r.makespan_lb = int(to_i64(value, key));
+      r.makespan_lb = number(value, key, at_least(0));
     else if (key == "comp_time")
-      r.comp_time_ms = double(to_i64(value, key));
+      r.comp_time_ms = number(value, key, at_least(0.0));
     else if (key == "seed")
-      r.seed = static_cast<uint64_t>(to_i64(value, key));
+      r.seed = number(value, key, ParamRange<uint64_t>());
     else if (key == "starts" || key == "goals") {
       Config& c = key == "starts" ? r.starts : r.goals;
-      if (!parse_config(value, grid, c, why)) throw Error(source, line_no, why);
+      if (!parse_config(value, grid, c, why)) throw Error(source, lines.line_number(), why);
     } else if (key == "solution") {
       in_solution = true;
     }
     // Other keys (LaCAM3 writes a few more, e.g. checkpoints) are informational: skipped.
   }
-  if (!in_solution) throw Error(source, line_no + 1, "no 'solution=' section");
+  if (!in_solution) throw Error(source, lines.line_number() + 1, "no 'solution=' section");
   return r;
 }
 

@@ -105,6 +105,32 @@ TEST_F(LacamFormatTest, ReaderErrors) {
             "sol.txt:1: cell (0,9) is outside the 4x2 map");
 }
 
+TEST_F(LacamFormatTest, NumbersAreRangeCheckedNeverTruncated) {
+  EXPECT_EQ(read_error("agents=4294967296\nsolution=\n"),
+            "sol.txt:1: agents: expects an int in [0, 2147483647], got 4294967296");
+  EXPECT_EQ(read_error("seed=-1\nsolution=\n"), "sol.txt:1: seed: expects an int >= 0, got -1");
+  EXPECT_EQ(read_error("makespan=-5\nsolution=\n"),
+            "sol.txt:1: makespan: expects an int >= 0, got -5");
+  EXPECT_EQ(read_error("comp_time=nan\nsolution=\n"),
+            "sol.txt:1: comp_time: expects a finite float >= 0, got nan");
+  // (4294967296,0) used to read as (0,0).
+  EXPECT_EQ(read_error("solution=\n0:(4294967296,0),(3,1),\n"),
+            "sol.txt:2: malformed tuple '(4294967296,0)'");
+  EXPECT_EQ(read_error("solution=\n99999999999999999999:(0,0),\n"),
+            "sol.txt:2: the timestep: expects an int in [0, 9223372036854775807], got "
+            "99999999999999999999");
+}
+
+TEST_F(LacamFormatTest, ReadsAByteOrderMarkAndOldMacLineEndings) {
+  std::istringstream in(
+      "\xEF\xBB\xBF"
+      "agents=2\rsolution=\r0:(0,0),(3,1),\r1:(1,0),(3,0),\r");
+  const LacamResult r = read_lacam(in, *g_, "sol.txt");
+  EXPECT_EQ(r.agents, 2);
+  ASSERT_EQ(r.solution.size(), 2u);
+  EXPECT_EQ(r.solution[1], (Config{c(1, 0), c(3, 0)}));
+}
+
 TEST_F(LacamFormatTest, MissingFileIsAnError) {
   try {
     load_lacam("/nonexistent/sol.txt", *g_);
