@@ -5,6 +5,8 @@ include(GoogleTest)
 file(GLOB_RECURSE MAPFBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # tests/consumer/ is a project of its own, built against an installed mapfbench (below).
 list(FILTER MAPFBENCH_TEST_SOURCES EXCLUDE REGEX "/tests/consumer/")
+# tests/fuzz/ has its own targets (libFuzzer, or a corpus replay without it), below.
+list(FILTER MAPFBENCH_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")
 add_executable(mapfbench_tests ${MAPFBENCH_TEST_SOURCES})
 target_link_libraries(mapfbench_tests PRIVATE mapfbench_all_components mapfbench_harness GTest::gtest
                                               GTest::gtest_main mapfbench_options)
@@ -32,7 +34,9 @@ foreach(script ${MAPFBENCH_SCRIPT_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME script_${name} COMMAND bash ${script} $<TARGET_FILE:mapfbench>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(script_${name} PROPERTIES ENVIRONMENT "MAPFBENCH_PYTHON=${Python3_EXECUTABLE}")
+  # Exit 77: the script cannot run here (e.g. no root for a tmpfs) and says why: skipped.
+  set_tests_properties(script_${name} PROPERTIES ENVIRONMENT "MAPFBENCH_PYTHON=${Python3_EXECUTABLE}"
+                       SKIP_RETURN_CODE 77)
 endforeach()
 
 # An installed mapfbench used by another project: install into a temporary prefix, build

@@ -13,6 +13,7 @@
 
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
+#include "mapfbench/harness/input_limits.hpp"
 #include "mapfbench/harness/sweep_completeness.hpp"
 #include "mapfbench/harness/sweep_snapshot.hpp"
 #include "mapfbench/harness/sweep_store.hpp"
@@ -85,7 +86,7 @@ const bool kRegistered = register_command(
       sub.add_option("--shards", o->shards,
                      "the sweep's shard count N: every folder must be a shard of N, and "
                      "missing runs are counted per shard (default: from the folders)")
-          ->transform(within<int>(at_least(1)));
+          ->transform(within(in_range(1, kMaxShards)));
       sub.add_flag("--check", o->check,
                    "write nothing: report missing runs per shard on stderr, print the "
                    "incomplete shards' indices on stdout; exit 1 if any");

@@ -3,6 +3,7 @@
 
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
+#include "mapfbench/harness/input_limits.hpp"
 #include "mapfbench/harness/lacam_format.hpp"
 #include "mapfbench/harness/run.hpp"
 
@@ -35,16 +36,18 @@ const bool kRegistered = register_command(
       sub.add_option("--seed", o->seed, "random seed")
           ->capture_default_str()
           ->transform(within<uint64_t>({}));
-      sub.add_option("--threads,-t", o->threads, "threads for the planner")
+      sub.add_option("--threads,-t", o->threads,
+                     "threads for the planner (the record's threads_used says how many the "
+                     "machine gave)")
           ->capture_default_str()
-          ->transform(within<int>(at_least(1)));
+          ->transform(within(threads_range()));
       sub.add_option("--time-limit", o->time_limit, "time limit in seconds")
           ->capture_default_str()
-          ->transform(within<double>(greater_than(0.0)));
+          ->transform(within(time_limit_s_range()));
       sub.add_option("--step-time-limit", o->step_time_limit,
                      "online planners: wall time one step may take, in ms (steps over it are "
                      "counted as step_overruns)")
-          ->transform(within<double>(greater_than(0.0)));
+          ->transform(within(step_time_limit_ms_range()));
       sub.add_option("--output,-o", o->output, "write the solution in LaCAM format to FILE");
       sub.add_option("--label", o->label, "label recorded in the result (default: planner)");
       return [o]() {

@@ -7,6 +7,7 @@
 
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
+#include "mapfbench/harness/input_limits.hpp"
 #include "mapfbench/harness/sweep_config.hpp"
 #include "mapfbench/harness/sweep_plan.hpp"
 #include "mapfbench/harness/sweep_runner.hpp"
@@ -17,24 +18,22 @@ namespace {
 struct SweepCliOptions {
   std::string config, out, shard;
   int jobs = 1;
+  uint64_t max_runs = 0;  // 0: the config's max_runs
   bool resume = false, dry_run = false, quiet = false;
 };
 
 std::pair<int, int> parse_shard(const std::string& s) {
   const auto slash = s.find('/');
-  int i = -1, n = 0;
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument(s);
-    size_t a = 0, b = 0;
-    i = std::stoi(s.substr(0, slash), &a);
-    n = std::stoi(s.substr(slash + 1), &b);
-    if (a != slash || b != s.size() - slash - 1) throw std::invalid_argument(s);
-  } catch (const std::exception&) {
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (slash == std::string::npos || !digits(s.substr(0, slash)) || !digits(s.substr(slash + 1)))
     throw Error("--shard '" + s + "': expected I/N, e.g. 0/4 (I counts from 0)");
-  }
-  if (n < 1 || i < 0 || i >= n)
-    throw Error("--shard '" + s + "': need 0 <= I < N (I counts from 0)");
-  return {i, n};
+  const auto n = parse_number<int>(s.substr(slash + 1), in_range(1, kMaxShards));
+  if (!n.error.empty()) throw Error("--shard '" + s + "': N " + n.error);
+  const auto i = parse_number<int>(s.substr(0, slash), in_range(0, n.value - 1));
+  if (!i.error.empty()) throw Error("--shard '" + s + "': need 0 <= I < N (I counts from 0)");
+  return {i.value, n.value};
 }
 
 const bool kRegistered = register_command(
@@ -46,13 +45,19 @@ const bool kRegistered = register_command(
       sub.add_option("--out,-o", o->out, "output folder (default: results/<config name>)");
       sub.add_option("--jobs,-j", o->jobs, "runs at once, each with its own threads")
           ->capture_default_str()
-          ->transform(within<int>(at_least(1)));
+          ->transform(within(jobs_range()));
+      sub.add_option("--max-runs", o->max_runs,
+                     "refuse a sweep that expands to more runs (default: the config's max_runs, "
+                     "else 1000000)")
+          ->transform(within<uint64_t>(at_least(1)));
       sub.add_option("--shard", o->shard, "run only shard I of N (I/N, I from 0)");
       sub.add_flag("--resume", o->resume, "continue: skip runs already in results.jsonl");
       sub.add_flag("--dry-run", o->dry_run, "print the runs and their count, run nothing");
       sub.add_flag("--quiet,-q", o->quiet, "no progress output");
       return [o]() {
-        const SweepConfig cfg = load_sweep_config(o->config);
+        SweepLoadOptions lo;
+        if (o->max_runs > 0) lo.max_runs = o->max_runs;
+        const SweepConfig cfg = load_sweep_config(o->config, lo);
         std::string out = o->out;
         if (out.empty())
           out = "results/" +
@@ -80,9 +85,11 @@ const bool kRegistered = register_command(
         so.shard_count = sn;
         so.resume = o->resume;
         so.progress = !o->quiet;
-        so.command_line = fmt::format("mapfbench sweep {} --out {} --jobs {}{}{}", o->config, out,
-                                      o->jobs, o->shard.empty() ? "" : " --shard " + o->shard,
-                                      o->resume ? " --resume" : "");
+        so.command_line =
+            fmt::format("mapfbench sweep {} --out {} --jobs {}{}{}{}", o->config, out, o->jobs,
+                        o->shard.empty() ? "" : " --shard " + o->shard,
+                        o->max_runs > 0 ? fmt::format(" --max-runs {}", o->max_runs) : "",
+                        o->resume ? " --resume" : "");
         const SweepSummary s = run_sweep(cfg, plan, so);
         std::fprintf(stderr,
                      "sweep: %zu runs in shard %d/%d: %zu already recorded, %zu ran, %zu not "

@@ -2,6 +2,7 @@
 #include "mapfbench/harness/run.hpp"
 
 #include <fmt/format.h>
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
@@ -33,6 +34,14 @@ Params params_of(const RunSpec& spec) {
 }
 
 Json nullable(const std::optional<std::string>& s) { return s ? Json(*s) : Json(nullptr); }
+
+// The threads a run's arena of `threads` can actually get: TBB never runs more than its global
+// limit (the machine's hardware threads unless restricted), whatever the arena asks for.
+int threads_used(int threads) {
+  const auto limit =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return int(std::min<size_t>(size_t(std::max(1, threads)), limit));
+}
 
 }  // namespace
 
@@ -99,6 +108,7 @@ Json base_record(const RunSpec& spec, const std::string& run_id, const Json& par
   r["seed"] = spec.seed;
   r["horizon"] = params.contains("horizon") ? params["horizon"] : Json(nullptr);
   r["threads"] = spec.threads;
+  r["threads_used"] = threads_used(spec.threads);
   r["time_limit_s"] = spec.time_limit_s;
   r["step_time_limit_ms"] =
       spec.step_time_limit_ms ? Json(*spec.step_time_limit_ms) : Json(nullptr);

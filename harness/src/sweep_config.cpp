@@ -17,6 +17,8 @@
 
 #include "mapfbench/error.hpp"
 #include "mapfbench/harness/run.hpp"
+#include "mapfbench/line_reader.hpp"
+#include "mapfbench/param_range.hpp"
 #include "mapfbench/params.hpp"
 
 namespace mapfbench {
@@ -78,28 +80,34 @@ std::string describe(const YAML::Node& n) {
   fail(w, n, fmt::format("'{}' expects {}, got {}", key, expected, describe(n)));
 }
 
-long long as_int(const Where& w, const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) type_fail(w, n, key, "an int");
-  try {
-    return n.as<long long>();
-  } catch (const YAML::Exception&) {
-    type_fail(w, n, key, "an int");
-  }
+// A number in its declared range, parsed as planner parameters are (param_range.hpp): never
+// truncated or wrapped (4294967296 is not 0, -1 is not 2^64 - 1), no .inf or .nan, and the
+// message gives the range in words.
+template <class T>
+T number(const Where& w, const YAML::Node& n, const std::string& key, const ParamRange<T>& range) {
+  if (!n.IsScalar()) type_fail(w, n, key, range.expects());
+  const ParsedNumber<T> p = parse_number<T>(n.Scalar(), range);
+  if (!p.error.empty()) fail(w, n, fmt::format("'{}' {}", key, p.error));
+  return p.value;
 }
 
 int as_positive_int(const Where& w, const YAML::Node& n, const std::string& key) {
-  const long long v = as_int(w, n, key);
-  if (v <= 0 || v > std::numeric_limits<int>::max()) type_fail(w, n, key, "a positive int");
-  return int(v);
+  return number<int>(w, n, key, at_least(1));
 }
 
-double as_float(const Where& w, const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) type_fail(w, n, key, "a number");
-  try {
-    return n.as<double>();
-  } catch (const YAML::Exception&) {
-    type_fail(w, n, key, "a number");
-  }
+uint64_t as_seed(const Where& w, const YAML::Node& n, const std::string& key) {
+  return number<uint64_t>(w, n, key, {});
+}
+
+// An axis of the product with more values than max_runs makes the sweep larger than that on its
+// own: refused before its values are stored.
+void check_axis(const Where& w, const YAML::Node& n, const std::string& what, uint64_t values,
+                uint64_t max_runs) {
+  if (values > max_runs)
+    fail(w, n,
+         fmt::format("{} has {} values, so the sweep would have more than max_runs ({}) runs; "
+                     "raise max_runs (the key, or --max-runs) if you mean it",
+                     what, values, max_runs));
 }
 
 std::string as_string(const Where& w, const YAML::Node& n, const std::string& key) {
@@ -131,8 +139,10 @@ YAML::Node require_list(const Where& w, const YAML::Node& n, const std::string& 
   return n;
 }
 
-// A list of positive ints, a single int, or an inclusive range {from, to, step}.
-std::vector<int> int_values(const Where& w, const YAML::Node& n, const std::string& key) {
+// A list of positive ints, a single int, or an inclusive range {from, to, step}; a range's
+// size is known before its values are stored.
+std::vector<int> int_values(const Where& w, const YAML::Node& n, const std::string& key,
+                            uint64_t max_runs) {
   std::vector<int> out;
   if (n.IsScalar()) {
     out.push_back(as_positive_int(w, n, key));
@@ -142,13 +152,19 @@ std::vector<int> int_values(const Where& w, const YAML::Node& n, const std::stri
     const int from = as_positive_int(w, n["from"], key + ".from");
     const int to = as_positive_int(w, n["to"], key + ".to");
     const int step = n["step"] ? as_positive_int(w, n["step"], key + ".step") : 1;
-    for (int v = from; v <= to; v += step) out.push_back(v);
-    if (out.empty())
+    if (from > to)
       fail(w, n,
            fmt::format("'{}' range from {} to {} is empty: the sweep would have no runs", key, from,
                        to));
+    // In 64 bits: from + k * step never passes `to`, so nothing overflows near INT_MAX.
+    const uint64_t count = uint64_t(int64_t(to) - from) / uint64_t(step) + 1;
+    check_axis(w, n, fmt::format("'{}' range from {} to {} step {}", key, from, to, step), count,
+               max_runs);
+    out.reserve(size_t(count));
+    for (uint64_t k = 0; k < count; ++k) out.push_back(int(int64_t(from) + int64_t(k) * step));
   } else {
     require_list(w, n, key);
+    check_axis(w, n, "'" + key + "'", n.size(), max_runs);
     for (size_t i = 0; i < n.size(); ++i)
       out.push_back(as_positive_int(w, n[i], fmt::format("{}[{}]", key, i)));
   }
@@ -216,11 +232,13 @@ std::vector<std::string> match_files(const Where& w, const YAML::Node& n, const 
 }
 
 int scenario_agents(const std::string& path) {
-  std::ifstream in(path);
+  // Counted as Scenario::parse reads lines (any line ending), without keeping them.
+  std::ifstream in(path, std::ios::binary);
+  LineReader lines(in, path, size_t(1) << 16);
   std::string line;
   int n = -1;  // the header line
-  while (std::getline(in, line))
-    if (line.find_first_not_of(" \t\r") != std::string::npos) ++n;
+  while (lines.next(line))
+    if (line.find_first_not_of(" \t") != std::string::npos) ++n;
   return std::max(0, n);
 }
 
@@ -282,7 +300,7 @@ std::vector<SweepScenario> scenario_files_for(const ScenarioRule& rule, const Sw
 
 // `scenarios: {generate: random, ...}`: `count` scenarios the sweep writes itself.
 std::vector<SweepScenario> generated_scenarios_for(const ScenarioRule& rule, const SweepMap& map,
-                                                   int max_agents) {
+                                                   int max_agents, uint64_t max_runs) {
   const Where& w = rule.where;
   const YAML::Node& n = rule.node;
   if (n["first"]) fail(w, n["first"], "'scenarios.first' only applies to 'files'");
@@ -291,21 +309,26 @@ std::vector<SweepScenario> generated_scenarios_for(const ScenarioRule& rule, con
     fail(w, n["generate"],
          fmt::format("'scenarios.generate': unknown generator '{}'; available: random", kind));
   const int count = n["count"] ? as_positive_int(w, n["count"], "scenarios.count") : 1;
-  const long long seed = n["seed"] ? as_int(w, n["seed"], "scenarios.seed") : 0;
-  if (seed < 0) type_fail(w, n["seed"], "scenarios.seed", "a non-negative int");
+  if (n["count"]) check_axis(w, n["count"], "'scenarios.count'", uint64_t(count), max_runs);
+  const uint64_t seed = n["seed"] ? as_seed(w, n["seed"], "scenarios.seed") : 0;
+  if (uint64_t(count) - 1 > std::numeric_limits<uint64_t>::max() - seed)
+    fail(w, n["seed"],
+         fmt::format("'scenarios.seed' {} with count {} goes past the largest seed {}", seed, count,
+                     std::numeric_limits<uint64_t>::max()));
   const int agents = n["agents"] ? as_positive_int(w, n["agents"], "scenarios.agents") : max_agents;
   if (agents < max_agents)
     fail(w, n["agents"],
          fmt::format("'scenarios.agents' is {}, but 'agents' asks for {}", agents, max_agents));
   std::vector<SweepScenario> out;
   for (int k = 0; k < count; ++k) {
-    const uint64_t s = uint64_t(seed) + uint64_t(k);
+    const uint64_t s = seed + uint64_t(k);
     out.push_back(SweepScenario{fmt::format("scens/{}-gen-{}.scen", map.name, s), true, s, agents});
   }
   return out;
 }
 
-std::vector<SweepScenario> scenarios_for(const ScenarioRule& rule, const SweepMap& map) {
+std::vector<SweepScenario> scenarios_for(const ScenarioRule& rule, const SweepMap& map,
+                                         uint64_t max_runs) {
   const Where& w = rule.where;
   const YAML::Node& n = rule.node;
   require_map(w, n, "scenarios");
@@ -314,8 +337,17 @@ std::vector<SweepScenario> scenarios_for(const ScenarioRule& rule, const SweepMa
   if (n["files"] && n["generate"])
     fail(w, n, "'scenarios' takes either 'files' or 'generate', not both");
   if (n["files"]) return scenario_files_for(rule, map, max_agents);
-  if (n["generate"]) return generated_scenarios_for(rule, map, max_agents);
+  if (n["generate"]) return generated_scenarios_for(rule, map, max_agents, max_runs);
   fail(w, n, "'scenarios' needs 'files' (paths or globs) or 'generate: random'");
+}
+
+// A generated map must fit a Grid: checked here, before the sweep writes a single cell.
+void check_map_size(const Where& w, const YAML::Node& n, const char* kind, int64_t width,
+                    int64_t height) {
+  if (width > Grid::kMaxCells || height > Grid::kMaxCells || width * height > Grid::kMaxCells)
+    fail(w, n,
+         fmt::format("a {} map of {} x {} cells is too large: at most {} cells", kind, width,
+                     height, Grid::kMaxCells));
 }
 
 SweepGeneratedMap generator_of(const Where& w, const YAML::Node& n, std::string& name) {
@@ -339,11 +371,8 @@ SweepGeneratedMap generator_of(const Where& w, const YAML::Node& n, std::string&
     opt("shelf_length", s.shelf_length);
     opt("shelf_width", s.shelf_width);
     opt("corridor", s.corridor);
-    if (n["border"]) {
-      const long long b = as_int(w, n["border"], "maps[].border");
-      if (b < 0) type_fail(w, n["border"], "maps[].border", "a non-negative int");
-      s.border = int(b);
-    }
+    if (n["border"]) s.border = number<int>(w, n["border"], "maps[].border", at_least(0));
+    check_map_size(w, n, "warehouse", s.width(), s.height());
     // MovingAI's naming: warehouse-<cols>-<rows>-<length>-<width>-<corridor>.
     if (name.empty())
       name = fmt::format("warehouse-{}-{}-{}-{}-{}", s.shelf_cols, s.shelf_rows, s.shelf_length,
@@ -354,15 +383,12 @@ SweepGeneratedMap generator_of(const Where& w, const YAML::Node& n, std::string&
       if (!n[k]) fail(w, n, fmt::format("a random map needs '{}'", k));
     g.width = as_positive_int(w, n["width"], "maps[].width");
     g.height = as_positive_int(w, n["height"], "maps[].height");
-    g.obstacle_ratio =
-        n["obstacle_ratio"] ? as_float(w, n["obstacle_ratio"], "maps[].obstacle_ratio") : 0.1;
-    if (!(g.obstacle_ratio >= 0.0 && g.obstacle_ratio < 1.0))
-      type_fail(w, n["obstacle_ratio"], "maps[].obstacle_ratio", "a number in [0, 1)");
-    if (n["seed"]) {
-      const long long s = as_int(w, n["seed"], "maps[].seed");
-      if (s < 0) type_fail(w, n["seed"], "maps[].seed", "a non-negative int");
-      g.seed = uint64_t(s);
-    }
+    check_map_size(w, n, "random", g.width, g.height);
+    g.obstacle_ratio = n["obstacle_ratio"]
+                           ? number<double>(w, n["obstacle_ratio"], "maps[].obstacle_ratio",
+                                            in_half_open_range(0.0, 1.0))
+                           : 0.1;
+    if (n["seed"]) g.seed = as_seed(w, n["seed"], "maps[].seed");
     if (name.empty())
       name = fmt::format("random-{}-{}-{}", g.width, g.height,
                          int(std::lround(g.obstacle_ratio * 100)));
@@ -414,10 +440,10 @@ void entry_budget(const Where& w, const YAML::Node& budget, const std::string& k
   check_keys(w, b, "'" + key + ".budget'", {"match", "scale"});
   if (!b["match"]) fail(w, b, fmt::format("'{}.budget' needs 'match: LABEL'", key));
   e.budget_match = as_string(w, b["match"], key + ".budget.match");
-  if (b["scale"]) {
-    e.budget_scale = as_float(w, b["scale"], key + ".budget.scale");
-    if (!(e.budget_scale > 0)) type_fail(w, b["scale"], key + ".budget.scale", "a positive number");
-  }
+  e.budget_match_where = at(w, b["match"]);
+  if (b["scale"])
+    e.budget_scale = number(w, b["scale"], key + ".budget.scale",
+                            ParamRange<double>::open(0.0, true, kMaxBudgetScale, false));
 }
 
 SweepPlannerEntry planner_entry(const Where& w, const YAML::Node& n, size_t i) {
@@ -435,18 +461,13 @@ SweepPlannerEntry planner_entry(const Where& w, const YAML::Node& n, size_t i) {
   if (e.label.empty()) fail(w, n["label"], fmt::format("'{}.label' is empty", key));
   if (n["params"] && !n["params"].IsNull()) e.params = entry_params(w, n["params"], key);
   if (n["budget"]) entry_budget(w, n["budget"], key, e);
-  if (n["time_limit_s"]) {
-    // With a budget, time_limit_s is the hard cap on the first solution.
-    e.time_limit_s = as_float(w, n["time_limit_s"], key + ".time_limit_s");
-    if (!(*e.time_limit_s > 0))
-      type_fail(w, n["time_limit_s"], key + ".time_limit_s", "a positive number");
-  }
-  if (n["step_time_limit_ms"]) {
-    e.step_time_limit_ms = as_float(w, n["step_time_limit_ms"], key + ".step_time_limit_ms");
-    if (!(*e.step_time_limit_ms > 0))
-      type_fail(w, n["step_time_limit_ms"], key + ".step_time_limit_ms", "a positive number");
-  }
-  if (n["threads"]) e.threads = as_positive_int(w, n["threads"], key + ".threads");
+  // With a budget, time_limit_s is the hard cap on the first solution.
+  if (n["time_limit_s"])
+    e.time_limit_s = number(w, n["time_limit_s"], key + ".time_limit_s", time_limit_s_range());
+  if (n["step_time_limit_ms"])
+    e.step_time_limit_ms =
+        number(w, n["step_time_limit_ms"], key + ".step_time_limit_ms", step_time_limit_ms_range());
+  if (n["threads"]) e.threads = number(w, n["threads"], key + ".threads", threads_range());
   return e;
 }
 
@@ -462,7 +483,16 @@ void check_unique_labels(const Where& w, const YAML::Node& list,
                          j, i, entries[i].label));
 }
 
-// Every budget.match names another entry, and one with a fixed time limit.
+// An entry whose runs may be labelled otherwise than its label as written: a {param} template,
+// or a swept parameter appended to it.
+bool expands_label(const SweepPlannerEntry& e) {
+  if (e.label.find('{') != std::string::npos) return true;
+  return std::any_of(e.params.begin(), e.params.end(), [](const auto& p) { return p.swept; });
+}
+
+// Every budget.match names another entry, and one with a fixed time limit. A match that names
+// no entry's label as written may name an expanded label; expand_sweep checks those, once the
+// labels are known.
 void check_budget_matches(const Where& w, const YAML::Node& list,
                           const std::vector<SweepPlannerEntry>& entries) {
   for (size_t i = 0; i < entries.size(); ++i) {
@@ -471,6 +501,7 @@ void check_budget_matches(const Where& w, const YAML::Node& list,
     const YAML::Node m = list[i]["budget"]["match"];
     const auto it = std::find_if(entries.begin(), entries.end(),
                                  [&](const auto& o) { return o.label == e.budget_match; });
+    if (it == entries.end() && std::any_of(entries.begin(), entries.end(), expands_label)) continue;
     if (it == entries.end()) {
       std::string labels;
       for (const auto& o : entries) labels += (labels.empty() ? "" : ", ") + o.label;
@@ -543,7 +574,8 @@ struct MapDefaults {
 
 // Fills in a map's agent counts and scenarios: its entry's own, else the defaults.
 void add_agents_and_scenarios(SweepMap& m, const Where& w, const YAML::Node& entry,
-                              const std::string& key, const MapDefaults& defaults) {
+                              const std::string& key, const MapDefaults& defaults,
+                              uint64_t max_runs) {
   // Copies, not assignments: yaml-cpp throws when an undefined node is assigned.
   const YAML::Node empty(YAML::NodeType::Map);
   const YAML::Node own_scen =
@@ -551,7 +583,7 @@ void add_agents_and_scenarios(SweepMap& m, const Where& w, const YAML::Node& ent
   const YAML::Node own_agents =
       entry.IsMap() ? YAML::Node(entry["agents"]) : YAML::Node(empty["none"]);
   if (own_agents) {
-    m.agents = int_values(w, own_agents, key + ".agents");
+    m.agents = int_values(w, own_agents, key + ".agents", max_runs);
   } else if (!defaults.agents.empty()) {
     m.agents = defaults.agents;
   } else {
@@ -561,9 +593,9 @@ void add_agents_and_scenarios(SweepMap& m, const Where& w, const YAML::Node& ent
                      m.name));
   }
   if (own_scen)
-    m.scenarios = scenarios_for(ScenarioRule{w, own_scen}, m);
+    m.scenarios = scenarios_for(ScenarioRule{w, own_scen}, m, max_runs);
   else if (defaults.scenarios)
-    m.scenarios = scenarios_for(*defaults.scenarios, m);
+    m.scenarios = scenarios_for(*defaults.scenarios, m, max_runs);
   else
     fail(w, entry,
          fmt::format("map '{}' has no scenarios: give 'scenarios' at the top or in "
@@ -623,20 +655,25 @@ void parse_name(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
 }
 
 void parse_time_limit(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
-  if (!v) return;
-  cfg.time_limit_s = as_float(*v.where, v.node, "time_limit_s");
-  if (!(cfg.time_limit_s > 0)) type_fail(*v.where, v.node, "time_limit_s", "a positive number");
+  if (v) cfg.time_limit_s = number(*v.where, v.node, "time_limit_s", time_limit_s_range());
 }
 
 void parse_step_time_limit(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
-  if (!v) return;
-  cfg.step_time_limit_ms = as_float(*v.where, v.node, "step_time_limit_ms");
-  if (!(*cfg.step_time_limit_ms > 0))
-    type_fail(*v.where, v.node, "step_time_limit_ms", "a positive number");
+  if (v)
+    cfg.step_time_limit_ms =
+        number(*v.where, v.node, "step_time_limit_ms", step_time_limit_ms_range());
 }
 
 void parse_threads(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
-  if (v) cfg.threads = as_positive_int(*v.where, v.node, "threads");
+  if (v) cfg.threads = number(*v.where, v.node, "threads", threads_range());
+}
+
+void parse_kill_grace(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (v) cfg.kill_grace_s = number(*v.where, v.node, "kill_grace_s", in_range(0.0, kMaxTimeLimitS));
+}
+
+void parse_max_runs(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (v) cfg.max_runs = number<uint64_t>(*v.where, v.node, "max_runs", at_least(1));
 }
 
 void parse_isolation(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
@@ -647,35 +684,41 @@ void parse_isolation(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
 }
 
 void parse_memory_limit(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
-  if (!v) return;
-  const long long mb = as_int(*v.where, v.node, "memory_limit_mb");
-  if (mb < 0) type_fail(*v.where, v.node, "memory_limit_mb", "a non-negative int");
-  cfg.memory_limit_mb = int(mb);
+  if (v)
+    cfg.memory_limit_mb =
+        number(*v.where, v.node, "memory_limit_mb", in_range(0, kMaxMemoryLimitMb));
 }
 
 void parse_horizons(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
-  if (v) cfg.horizons = int_values(*v.where, v.node, "horizons");
+  if (v) cfg.horizons = int_values(*v.where, v.node, "horizons", cfg.max_runs);
 }
 
-// `seeds: {from, count}` or `seeds: [s, ...]`.
-std::vector<uint64_t> seeds_of(const Where& w, const YAML::Node& s) {
+// `seeds: {from, count}` or `seeds: [s, ...]`; seeds are any uint64, and a range must not run
+// past the largest one.
+std::vector<uint64_t> seeds_of(const Where& w, const YAML::Node& s, uint64_t max_runs) {
   std::vector<uint64_t> out;
   if (s.IsMap()) {
     check_keys(w, s, "'seeds'", {"from", "count"});
     if (!s["count"]) fail(w, s, "'seeds' range needs 'count' (and optionally 'from')");
-    const long long from = s["from"] ? as_int(w, s["from"], "seeds.from") : 0;
-    if (from < 0) type_fail(w, s["from"], "seeds.from", "a non-negative int");
-    const int count = as_positive_int(w, s["count"], "seeds.count");
-    for (int i = 0; i < count; ++i) out.push_back(uint64_t(from + i));
+    const uint64_t from = s["from"] ? as_seed(w, s["from"], "seeds.from") : 0;
+    const uint64_t count = number<uint64_t>(w, s["count"], "seeds.count", at_least(1));
+    check_axis(w, s["count"], "'seeds.count'", count, max_runs);
+    if (count - 1 > std::numeric_limits<uint64_t>::max() - from)
+      fail(w, s,
+           fmt::format("'seeds' from {} with count {} goes past the largest seed {}", from, count,
+                       std::numeric_limits<uint64_t>::max()));
+    out.reserve(size_t(count));
+    for (uint64_t i = 0; i < count; ++i) out.push_back(from + i);
     return out;
   }
   if (s.IsScalar()) type_fail(w, s, "seeds", "a list of ints or {from, count}");
   require_list(w, s, "seeds");
-  for (size_t i = 0; i < s.size(); ++i) {
-    const long long v = as_int(w, s[i], fmt::format("seeds[{}]", i));
-    if (v < 0) type_fail(w, s[i], fmt::format("seeds[{}]", i), "a non-negative int");
-    out.push_back(uint64_t(v));
-  }
+  check_axis(w, s, "'seeds'", s.size(), max_runs);
+  for (size_t i = 0; i < s.size(); ++i)
+    out.push_back(as_seed(w, s[i], fmt::format("seeds[{}]", i)));
+  std::set<uint64_t> seen;
+  for (size_t i = 0; i < out.size(); ++i)
+    if (!seen.insert(out[i]).second) fail(w, s[i], fmt::format("'seeds' lists {} twice", out[i]));
   return out;
 }
 
@@ -686,9 +729,10 @@ void parse_seeds(const TopValue& seeds, const TopLevel& top, SweepConfig& cfg) {
     fail(*repeats.where, repeats.node, "give either 'seeds' or 'repeats', not both");
   if (repeats) {
     const int k = as_positive_int(*repeats.where, repeats.node, "repeats");
+    check_axis(*repeats.where, repeats.node, "'repeats'", uint64_t(k), cfg.max_runs);
     for (int i = 0; i < k; ++i) cfg.seeds.push_back(uint64_t(i));
   } else if (seeds) {
-    cfg.seeds = seeds_of(*seeds.where, seeds.node);
+    cfg.seeds = seeds_of(*seeds.where, seeds.node, cfg.max_runs);
   } else {
     cfg.seeds.push_back(0);
   }
@@ -703,7 +747,7 @@ void parse_planners(const TopValue& v, const TopLevel& top, SweepConfig& cfg) {
 void parse_maps(const TopValue& maps, const TopLevel& top, SweepConfig& cfg) {
   MapDefaults defaults;
   if (const TopValue agents = top.get("agents"); agents)
-    defaults.agents = int_values(*agents.where, agents.node, "agents");
+    defaults.agents = int_values(*agents.where, agents.node, "agents", cfg.max_runs);
   if (const TopValue scen = top.get("scenarios"); scen)
     defaults.scenarios = ScenarioRule{*scen.where, scen.node};
   if (!maps) top.fail_missing("missing key 'maps' (a list of maps)");
@@ -720,7 +764,7 @@ void parse_maps(const TopValue& maps, const TopLevel& top, SweepConfig& cfg) {
              fmt::format("map '{}' appears twice (also at {}); give one a 'name'", m.name,
                          it->second));
       names[m.name] = m.where;
-      add_agents_and_scenarios(m, w, n, key, defaults);
+      add_agents_and_scenarios(m, w, n, key, defaults, cfg.max_runs);
       cfg.maps.push_back(std::move(m));
     }
   }
@@ -754,6 +798,8 @@ constexpr TopKey kTopKeys[] = {
     {"threads", Pass::kSettings, parse_threads},
     {"isolation", Pass::kSettings, parse_isolation},
     {"memory_limit_mb", Pass::kSettings, parse_memory_limit},
+    {"kill_grace_s", Pass::kSettings, parse_kill_grace},
+    {"max_runs", Pass::kSettings, parse_max_runs},
     {"planners", Pass::kPlanners, parse_planners},
 };
 
@@ -766,10 +812,13 @@ const std::vector<std::string>& top_key_names() {
   return names;
 }
 
-void parse_top_level(const TopLevel& top, SweepConfig& cfg) {
-  for (const Pass pass : {Pass::kSettings, Pass::kAxes, Pass::kPlanners, Pass::kMaps})
+void parse_top_level(const TopLevel& top, const SweepLoadOptions& options, SweepConfig& cfg) {
+  for (const Pass pass : {Pass::kSettings, Pass::kAxes, Pass::kPlanners, Pass::kMaps}) {
     for (const TopKey& k : kTopKeys)
       if (k.pass == pass && k.parse) k.parse(top.get(k.key), top, cfg);
+    // The command line's --max-runs replaces the key before any axis is checked against it.
+    if (pass == Pass::kSettings && options.max_runs) cfg.max_runs = *options.max_runs;
+  }
 }
 
 // ---- include layering -------------------------------------------------------------------
@@ -779,18 +828,65 @@ struct Layer {
   YAML::Node root;
 };
 
+constexpr size_t kMaxIncludedFiles = 256;
+
 YAML::Node load_yaml(const std::string& text, const std::string& shown) {
   try {
     return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(fmt::format("{}:{}: YAML syntax error: {}", shown, e.mark.line + 1, e.msg));
+  } catch (const YAML::Exception& e) {
+    // Every yaml-cpp failure (syntax, nesting too deep, a bad anchor) with its line.
+    if (e.mark.line >= 0)
+      throw Error(fmt::format("{}:{}: YAML syntax error: {}", shown, e.mark.line + 1, e.msg));
+    throw Error(fmt::format("{}: YAML error: {}", shown, e.msg));
   }
 }
+
+// Walks a loaded file once, as its aliases expand it, before anything else reads it. yaml-cpp
+// shares an aliased node instead of copying it, so loading a "billion laughs" file (aliases of
+// aliases) is instant, but every later walk (flattening params, the snapshot) would pay the
+// expanded size. The walk stops at kMaxYamlNodes, so it costs at most that much itself. It
+// also rejects what yaml-cpp lets through silently: a key given twice in one map (its lookups
+// see the first, the layering the last) and keys that are not plain scalars.
+class YamlBounds {
+ public:
+  explicit YamlBounds(const Where& w) : w_(w) {}
+
+  void walk(const YAML::Node& n, int depth) {
+    if (++nodes_ > kMaxYamlNodes)
+      fail(w_, n,
+           fmt::format("the file expands to more than {} YAML nodes (counting each use of an "
+                       "alias); a sweep configuration is far smaller, so this looks like nested "
+                       "aliases",
+                       kMaxYamlNodes));
+    if (depth > kMaxYamlDepth)
+      fail(w_, n, fmt::format("YAML nested deeper than {} levels", kMaxYamlDepth));
+    if (n.IsSequence()) {
+      for (const auto& c : n) walk(c, depth + 1);
+    } else if (n.IsMap()) {
+      std::map<std::string, int> lines;  // key -> 1-based line of its first appearance
+      for (const auto& kv : n) {
+        if (!kv.first.IsScalar())
+          fail(w_, kv.first, "a key must be a plain string, not " + describe(kv.first));
+        const auto [it, fresh] = lines.emplace(kv.first.Scalar(), kv.first.Mark().line + 1);
+        if (!fresh)
+          fail(w_, kv.first,
+               fmt::format("duplicate key '{}' (first at line {}); give each key once",
+                           kv.first.Scalar(), it->second));
+        walk(kv.second, depth + 1);
+      }
+    }
+  }
+
+ private:
+  const Where& w_;
+  size_t nodes_ = 0;
+};
 
 // Appends the layers of the files `text` includes (depth first), then its own.
 void collect_layers(const std::string& text, const Where& where, std::vector<std::string>& chain,
                     std::vector<Layer>& layers, std::vector<std::string>& files) {
   YAML::Node root = load_yaml(text, where.file);
+  YamlBounds(where).walk(root, 0);
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) fail(where, root, "a sweep configuration must be a map of keys");
   check_keys(where, root, "the sweep configuration", top_key_names());
@@ -804,6 +900,12 @@ void collect_layers(const std::string& text, const Where& where, std::vector<std
       type_fail(where, inc, "include", "a file name or a list of them");
     }
     for (const auto& item : items) {
+      // Cycles are refused below; this bounds a DAG of includes that read one file many times.
+      if (layers.size() >= kMaxIncludedFiles)
+        fail(where, item,
+             fmt::format("more than {} files read through 'include' (a file included many "
+                         "times over?)",
+                         kMaxIncludedFiles));
       const std::string path =
           expand_path(where, item, "include", as_string(where, item, "include"));
       std::error_code ec;
@@ -848,7 +950,7 @@ TopLevel merge_layers(const std::vector<Layer>& layers) {
 }  // namespace
 
 SweepConfig parse_sweep_config(const std::string& text, const std::string& source_name,
-                               const std::string& base_dir) {
+                               const std::string& base_dir, const SweepLoadOptions& options) {
   SweepConfig cfg;
   cfg.source = source_name;
   std::vector<Layer> layers;
@@ -858,18 +960,18 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& sourc
   collect_layers(text, Where{source_name, base_dir}, chain, layers, cfg.includes);
   const TopLevel top = merge_layers(layers);
   cfg.merged = top.merged();
-  parse_top_level(top, cfg);
+  parse_top_level(top, options, cfg);
   return cfg;
 }
 
-SweepConfig load_sweep_config(const std::string& path) {
+SweepConfig load_sweep_config(const std::string& path, const SweepLoadOptions& options) {
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot read the sweep configuration");
   std::stringstream ss;
   ss << in.rdbuf();
   std::error_code ec;
   const fs::path abs = fs::absolute(path, ec);
-  return parse_sweep_config(ss.str(), path, abs.parent_path().string());
+  return parse_sweep_config(ss.str(), path, abs.parent_path().string(), options);
 }
 
 }  // namespace mapfbench

@@ -4,7 +4,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -73,7 +75,46 @@ void resolve_variant(const SweepConfig& cfg, const SweepPlannerEntry& e, SweepVa
   }
 }
 
+// `a` x `b`, saturating: sizes are compared with max_runs, never computed past it.
+uint64_t mul_sat(uint64_t a, uint64_t b) {
+  uint64_t r = 0;
+  return __builtin_mul_overflow(a, b, &r) ? std::numeric_limits<uint64_t>::max() : r;
+}
+
+uint64_t add_sat(uint64_t a, uint64_t b) {
+  uint64_t r = 0;
+  return __builtin_add_overflow(a, b, &r) ? std::numeric_limits<uint64_t>::max() : r;
+}
+
+std::string plural(uint64_t n, const char* what) {
+  return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s");
+}
+
+std::string count_text(uint64_t n) {
+  return n == std::numeric_limits<uint64_t>::max() ? "more than 10^19" : std::to_string(n);
+}
+
+// The swept parameters of an entry must not multiply past max_runs: checked before a single
+// combination is built.
+void check_combinations(const SweepConfig& cfg, const SweepPlannerEntry& e) {
+  uint64_t n = 1;
+  std::string factors;
+  for (const auto& p : e.params) {
+    if (!p.swept) continue;
+    n = mul_sat(n, p.values.size());
+    factors +=
+        fmt::format("{}{} values of {}", factors.empty() ? "" : " x ", p.values.size(), p.key);
+  }
+  if (n > cfg.max_runs)
+    throw Error(
+        fmt::format("{}: planners[{}] ('{}') sweeps {} = {} combinations, more than "
+                    "max_runs ({}); raise max_runs (the key, or --max-runs) if you "
+                    "mean it",
+                    e.where, e.index, e.label, factors, count_text(n), cfg.max_runs));
+}
+
 std::vector<SweepVariant> variants_of(const SweepConfig& cfg, const SweepPlannerEntry& e) {
+  check_combinations(cfg, e);
   // Cartesian product, first key slowest, so the order follows the file.
   std::vector<std::vector<size_t>> combos{{}};
   for (const auto& p : e.params) {
@@ -105,6 +146,12 @@ std::vector<SweepVariant> variants_of(const SweepConfig& cfg, const SweepPlanner
     // parameter, unless its entry sets `horizon` itself; other planners run once per instance.
     base.takes_horizon = base.resolved.contains("horizon");
     if (base.takes_horizon && !explicit_horizon && !cfg.horizons.empty()) {
+      if (mul_sat(combos.size(), cfg.horizons.size()) > cfg.max_runs)
+        throw Error(fmt::format(
+            "{}: planners[{}] ('{}') has {} parameter combinations x {} "
+            "horizons, more than max_runs ({}); raise max_runs (the key, or "
+            "--max-runs) if you mean it",
+            e.where, e.index, e.label, combos.size(), cfg.horizons.size(), cfg.max_runs));
       for (int h : cfg.horizons) {
         SweepVariant v = base;
         v.params.emplace_back("horizon", YAML::Node(h));
@@ -136,14 +183,22 @@ struct Expansion {
   uint64_t digest = kFnv1aOffset;
 };
 
-// Every entry's variants, in entry order.
+// Every entry's variants, in entry order; the variants of all entries together are runs of one
+// instance already, so they too stay within max_runs.
 void add_variants(Expansion& x) {
   x.by_entry.resize(x.cfg.planners.size());
-  for (const auto& e : x.cfg.planners)
+  for (const auto& e : x.cfg.planners) {
     for (auto& v : variants_of(x.cfg, e)) {
       x.by_entry[size_t(e.index)].push_back(x.plan.variants.size());
       x.plan.variants.push_back(std::move(v));
     }
+    if (x.plan.variants.size() > x.cfg.max_runs)
+      throw Error(
+          fmt::format("{}: planners[0..{}] have {} variants together, more than "
+                      "max_runs ({}); raise max_runs (the key, or --max-runs) if you "
+                      "mean it",
+                      e.where, e.index, x.plan.variants.size(), x.cfg.max_runs));
+  }
 }
 
 // Two entries must not produce the same (label, horizon): results could not tell them apart.
@@ -212,6 +267,92 @@ std::vector<std::vector<SweepRun>> fixed_limit_units(const Expansion& x,
   return units;
 }
 
+// Whether variant `v` of the budgeted entry `e` gets its budget from fixed-limit variant `mv`: `mv`
+// has the label `e` matches (its entry's as written, or its own expanded one) and, when both
+// have a horizon, the same horizon.
+bool budget_pairs(const Expansion& x, const SweepPlannerEntry& e, const SweepVariant& v,
+                  const SweepVariant& mv) {
+  const bool label_ok =
+      x.cfg.planners[size_t(mv.entry)].label == e.budget_match || mv.label == e.budget_match;
+  // A horizon-aware matched variant pairs with the run of its own horizon.
+  return label_ok && !(v.horizon && mv.horizon && *v.horizon != *mv.horizon);
+}
+
+// A budget.match that names no entry's label as written (sweep_config let it through) must name
+// an expanded label, of an entry with a fixed time limit other than its own.
+void check_expanded_matches(const Expansion& x) {
+  for (const auto& e : x.cfg.planners) {
+    if (e.budget_match.empty()) continue;
+    const auto written = std::find_if(x.cfg.planners.begin(), x.cfg.planners.end(),
+                                      [&](const auto& o) { return o.label == e.budget_match; });
+    if (written != x.cfg.planners.end()) continue;  // checked with the config
+    const auto v = std::find_if(x.plan.variants.begin(), x.plan.variants.end(),
+                                [&](const auto& o) { return o.label == e.budget_match; });
+    const std::string where = e.budget_match_where.empty() ? e.where : e.budget_match_where;
+    if (v == x.plan.variants.end()) {
+      std::string labels;
+      std::set<std::string> listed;
+      for (const auto& o : x.cfg.planners)
+        if (listed.insert(o.label).second) labels += (labels.empty() ? "" : ", ") + o.label;
+      for (const auto& o : x.plan.variants)
+        if (listed.insert(o.label).second) labels += ", " + o.label;
+      throw Error(
+          fmt::format("{}: 'planners[{}].budget.match': no planner entry or variant "
+                      "labelled '{}'; labels: {}",
+                      where, e.index, e.budget_match, labels));
+    }
+    if (v->entry == e.index)
+      throw Error(fmt::format("{}: 'planners[{}]' matches its own budget", where, e.index));
+    if (!x.cfg.planners[size_t(v->entry)].budget_match.empty())
+      throw Error(
+          fmt::format("{}: 'planners[{}].budget.match': '{}' has a matched budget itself; "
+                      "match a planner with a fixed time limit",
+                      where, e.index, e.budget_match));
+  }
+}
+
+// How many runs the expansion will have, computed from the counts alone before any run is
+// built, and refused past max_runs with the factors of the product in the message.
+void check_run_count(const Expansion& x) {
+  const SweepConfig& cfg = x.cfg;
+  uint64_t fixed = 0, matched = 0;  // runs per instance
+  for (const auto& e : cfg.planners)
+    for (size_t vi : x.by_entry[size_t(e.index)]) {
+      if (e.budget_match.empty()) {
+        ++fixed;
+        continue;
+      }
+      for (const auto& u : cfg.planners)
+        if (u.budget_match.empty())
+          for (size_t ui : x.by_entry[size_t(u.index)])
+            if (budget_pairs(x, e, x.plan.variants[vi], x.plan.variants[ui])) ++matched;
+    }
+  uint64_t instances = 0;  // map x agent count x scenario
+  bool uniform = true;
+  for (const auto& m : cfg.maps) {
+    instances = add_sat(instances, mul_sat(m.agents.size(), m.scenarios.size()));
+    uniform = uniform && m.agents.size() == cfg.maps[0].agents.size() &&
+              m.scenarios.size() == cfg.maps[0].scenarios.size();
+  }
+  const uint64_t per_instance = fixed + matched;
+  const uint64_t total = mul_sat(mul_sat(instances, cfg.seeds.size()), per_instance);
+  if (total <= cfg.max_runs) return;
+  const std::string inst =
+      uniform && !cfg.maps.empty()
+          ? fmt::format("{} x {} x {}", plural(cfg.maps.size(), "map"),
+                        plural(cfg.maps[0].agents.size(), "agent count"),
+                        plural(cfg.maps[0].scenarios.size(), "scenario"))
+          : fmt::format("{} instances (maps x agent counts x scenarios, per map)", instances);
+  const std::string runs =
+      matched > 0 ? fmt::format("{} runs per instance ({} + {} budget-matched)", per_instance,
+                                plural(fixed, "planner variant"), matched)
+                  : plural(per_instance, "planner variant");
+  throw Error(fmt::format(
+      "{}: the sweep expands to {} runs = {} x {} x {}, more than "
+      "max_runs ({}); raise max_runs (the key, or --max-runs) if you mean it",
+      cfg.source, count_text(total), inst, plural(cfg.seeds.size(), "seed"), runs, cfg.max_runs));
+}
+
 // Adds every budget-matched variant to each unit whose first run has the label it matches.
 void add_matched_runs(const Expansion& x, const SweepInstance& inst,
                       std::vector<std::vector<SweepRun>>& units) {
@@ -220,12 +361,7 @@ void add_matched_runs(const Expansion& x, const SweepInstance& inst,
     for (size_t vi : x.by_entry[size_t(e.index)]) {
       const SweepVariant& v = x.plan.variants[vi];
       for (auto& unit : units) {
-        const SweepVariant& mv = x.plan.variants[unit[0].variant];
-        const bool label_ok =
-            x.cfg.planners[size_t(mv.entry)].label == e.budget_match || mv.label == e.budget_match;
-        if (!label_ok) continue;
-        // A horizon-aware matched variant pairs with the run of its own horizon.
-        if (v.horizon && mv.horizon && *v.horizon != *mv.horizon) continue;
+        if (!budget_pairs(x, e, v, x.plan.variants[unit[0].variant])) continue;
         SweepRun r = make_run(x, inst, vi);
         const std::string& mid = unit[0].run_id;
         r.spec.budget_match = e.budget_match + "@" + mid;
@@ -264,6 +400,8 @@ SweepPlan expand_sweep(const SweepConfig& cfg, const std::string& out_dir) {
   Expansion x(cfg);
   add_variants(x);
   check_variant_labels(x);
+  check_expanded_matches(x);
+  check_run_count(x);
   x.out = fs::absolute(out_dir.empty() ? fs::path(".") : fs::path(out_dir));
   for (const auto& m : cfg.maps)
     for (int agents : m.agents)

@@ -125,7 +125,7 @@ Json record_of(const SweepWork& w, const SweepRun& planned,
   const SweepVariant& variant = w.plan.variants[run.variant];
   Json record;
   if (w.cfg.isolation == "process") {
-    const double hard = run.spec.time_limit_s * 1.5 + 30.0;
+    const double hard = run.spec.time_limit_s * 1.5 + w.cfg.kill_grace_s;
     record = run_in_child(run, variant, w.cfg.memory_limit_mb, hard);
   } else {
     record = run_in_process(run, variant, cache);
@@ -184,6 +184,12 @@ SweepSummary run_sweep(const SweepConfig& cfg, const SweepPlan& plan, const Swee
   const auto units = shard_units(plan, o.shard_index, o.shard_count);
   if (o.jobs < 1) throw Error("--jobs must be at least 1");
 
+  // Before anything is written: two sweeps on one folder would interleave their records.
+  const SweepLock lock(o.out_dir);
+  if (!lock.taken_over_from().empty())
+    std::fprintf(stderr,
+                 "sweep: %s was left by a sweep that is no longer running (%s); taking it over\n",
+                 lock.path().c_str(), lock.taken_over_from().c_str());
   materialize_sweep_assets(cfg, o.out_dir);
   SweepStore store(o.out_dir, o.resume);
   if (store.repaired_bytes() > 0)

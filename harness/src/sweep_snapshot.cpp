@@ -6,7 +6,9 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -207,6 +209,8 @@ Json sweep_snapshot(const SweepConfig& cfg, const SweepPlan& plan, const Json& i
   sweep["threads"] = cfg.threads;
   sweep["isolation"] = cfg.isolation;
   sweep["memory_limit_mb"] = cfg.memory_limit_mb;
+  sweep["kill_grace_s"] = cfg.kill_grace_s;
+  sweep["max_runs"] = cfg.max_runs;
   sweep["planners"] = planners_json(cfg, plan);
 
   Json out = Json::object();
@@ -224,7 +228,12 @@ void write_file_atomically(const std::string& path, const std::string& text) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << text;
     out.flush();
-    if (!out) throw Error(tmp + ": cannot write");
+    if (!out) {
+      const int err = errno;  // a full disk says so (ENOSPC), not just "cannot write"
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw Error(tmp + ": cannot write: " + std::strerror(err));
+    }
   }
   const int fd = ::open(tmp.c_str(), O_RDONLY);
   if (fd >= 0) {

@@ -27,7 +27,8 @@ TEST(SweepConfig, UnknownTopLevelKeyNamesFileLineAndAcceptedKeys) {
   EXPECT_EQ(error_of(tiny_header() + "agent: [2]\nplanners: [{planner: pibt}]\n"),
             "cfg.yaml:3: unknown key 'agent' in the sweep configuration; accepted: include, "
             "name, maps, scenarios, agents, horizons, seeds, repeats, time_limit_s, "
-            "step_time_limit_ms, threads, isolation, memory_limit_mb, planners");
+            "step_time_limit_ms, threads, isolation, memory_limit_mb, kill_grace_s, max_runs, "
+            "planners");
 }
 
 TEST(SweepConfig, UnknownKeyInPlannerEntry) {
@@ -49,17 +50,17 @@ TEST(SweepConfig, StepTimeLimitIsASettingAndAnEntryOverride) {
   for (const auto& run : plan.runs)
     EXPECT_EQ(*run.spec.step_time_limit_ms, run.spec.planner == "fhhf" ? 5 : 20);
   EXPECT_EQ(error_of(tiny_header() + "agents: [2]\nstep_time_limit_ms: 0\n" + planners),
-            "cfg.yaml:4: 'step_time_limit_ms' expects a positive number, got '0'");
+            "cfg.yaml:4: 'step_time_limit_ms' expects a float in (0, 1000000000], got 0");
 }
 
 TEST(SweepConfig, WrongTypes) {
   EXPECT_EQ(error_of(tiny_header() + "agents: [2]\nthreads: many\nplanners: [{planner: pibt}]\n"),
-            "cfg.yaml:4: 'threads' expects an int, got 'many'");
+            "cfg.yaml:4: 'threads' expects an int in [1, 1024], got 'many'");
   EXPECT_EQ(error_of(tiny_header() + "agents: [2, ten]\nplanners: [{planner: pibt}]\n"),
-            "cfg.yaml:3: 'agents[1]' expects an int, got 'ten'");
+            "cfg.yaml:3: 'agents[1]' expects an int >= 1, got 'ten'");
   EXPECT_EQ(
       error_of(tiny_header() + "agents: [2]\ntime_limit_s: [1]\nplanners: [{planner: pibt}]\n"),
-      "cfg.yaml:4: 'time_limit_s' expects a number, got a list");
+      "cfg.yaml:4: 'time_limit_s' expects a float in (0, 1000000], got a list");
   EXPECT_EQ(
       error_of(tiny_header() + "agents: [2]\nisolation: thread\nplanners: [{planner: pibt}]\n"),
       "cfg.yaml:4: 'isolation' expects 'none' or 'process', got 'thread'");
@@ -154,7 +155,7 @@ TEST(SweepConfig, ErrorsInAnIncludedFileNameThatFile) {
     load_sweep_config(sweep_data() + "/bad-base-user.yaml");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("bad-base.yaml:3: 'repeats' expects an int, got 'x'"));
+    EXPECT_THAT(e.what(), HasSubstr("bad-base.yaml:3: 'repeats' expects an int >= 1, got 'x'"));
   }
 }
 

@@ -112,19 +112,19 @@ expect_error "error: $tmp/size.scen:2: scenario map size 8x3 differs from the ma
 expect_error "error: --agents is required" "$bin" solve "${corridor[@]}" --planner pibt
 expect_error "error: --agents: expects an int >= 1, got 0" \
   "$bin" solve "${corridor[@]}" --agents 0 --planner pibt
-expect_error "error: --threads: expects an int >= 1, got 0" \
+expect_error "error: --threads: expects an int in [1, 1024], got 0" \
   "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --threads 0
-expect_error "error: --threads: expects an int >= 1, got 'two'" \
+expect_error "error: --threads: expects an int in [1, 1024], got 'two'" \
   "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --threads two
-expect_error "error: --time-limit: expects a float > 0, got 0" \
+expect_error "error: --time-limit: expects a float in (0, 1000000], got 0" \
   "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --time-limit 0
-expect_error "error: --time-limit: expects a finite float > 0, got nan" \
+expect_error "error: --time-limit: expects a finite float in (0, 1000000], got nan" \
   "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --time-limit nan
 expect_error "error: --seed: expects an int >= 0, got -1" \
   "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --seed -1
 expect_error "error: --agents: expects an int >= 1, got 0" \
   "$bin" validate "${corridor[@]}" --agents 0 --solution x
-expect_error "error: --jobs: expects an int >= 1, got 0" "$bin" sweep x.yaml --jobs 0
+expect_error "error: --jobs: expects an int in [1, 1024], got 0" "$bin" sweep x.yaml --jobs 0
 expect_error "error: The following argument was not expected: --bogus" \
   "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --bogus
 run 2 "$bin"

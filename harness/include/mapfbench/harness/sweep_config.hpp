@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mapfbench/harness/generators.hpp"
+#include "mapfbench/harness/input_limits.hpp"
 
 namespace mapfbench {
 
@@ -53,7 +54,8 @@ struct SweepPlannerEntry {
   std::string planner;
   std::string label;  // as written (may hold {key} placeholders); defaults to the planner
   std::vector<SweepParam> params;
-  std::string budget_match;  // label of the runs whose total_ms becomes this entry's limit
+  std::string budget_match;        // label of the runs whose total_ms becomes this entry's limit
+  std::string budget_match_where;  // "file:line" of budget.match, for messages at expansion
   double budget_scale = 1.0;
   std::optional<double> time_limit_s;        // overrides the sweep's
   std::optional<double> step_time_limit_ms;  // overrides the sweep's
@@ -74,16 +76,32 @@ struct SweepConfig {
   int threads = 1;
   std::string isolation = "none";  // none | process
   int memory_limit_mb = 0;         // process isolation only; 0 = unlimited
+  // Process isolation: a child still running this long after its time limit x 1.5 is killed.
+  double kill_grace_s = 30.0;
+  // The most runs the expansion may have (checked before it is materialised).
+  uint64_t max_runs = kDefaultMaxRuns;
   std::vector<SweepPlannerEntry> planners;
   YAML::Node merged;  // the layered top-level map (includes applied), for the snapshot
 };
 
+// What the command line may override while a configuration is read.
+struct SweepLoadOptions {
+  std::optional<uint64_t> max_runs;  // --max-runs: replaces the config's max_runs
+};
+
 // Reads and validates `path` (following include:), expands ${VAR} (MAPF_BENCH_DIR defaults as
-// bench_dir() does), globs and ranges. Throws Error "FILE:LINE: ..." on anything wrong.
-SweepConfig load_sweep_config(const std::string& path);
+// bench_dir() does), globs and ranges. Throws Error "FILE:LINE: ..." on anything wrong,
+// including a YAML file whose aliases expand past kMaxYamlNodes nodes, a duplicate key, and an
+// axis (agents, seeds, scenarios, ...) with more values than max_runs.
+SweepConfig load_sweep_config(const std::string& path, const SweepLoadOptions& options = {});
 // The same from YAML text; relative paths resolve against `base_dir`.
 SweepConfig parse_sweep_config(const std::string& text, const std::string& source_name,
-                               const std::string& base_dir);
+                               const std::string& base_dir, const SweepLoadOptions& options = {});
+
+// A YAML file of a sweep holds at most this many nodes, counting an alias once per use: the
+// bound that stops a "billion laughs" file (nested aliases) before anything walks it.
+constexpr size_t kMaxYamlNodes = 1'000'000;
+constexpr int kMaxYamlDepth = 64;
 
 // "a-2.scen" < "a-10.scen": digits compare as numbers, so scenario 10 follows scenario 9.
 bool natural_less(const std::string& a, const std::string& b);

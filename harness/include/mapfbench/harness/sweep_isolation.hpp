@@ -16,8 +16,11 @@ namespace mapfbench {
 Json run_in_process(const SweepRun& run, const SweepVariant& variant,
                     std::shared_ptr<const Instance>& cache);
 
-// Runs in a forked child; `memory_limit_mb` > 0 caps its address space. The parent kills a child
-// that has not answered after `hard_limit_s`.
+// Runs in a forked child. The parent kills a child that has not answered after `hard_limit_s`,
+// and (memory_limit_mb > 0) one whose resident memory grows by more than `memory_limit_mb` over
+// what it inherited from the sweep (polled every 10 ms, so a run may overshoot by what it
+// allocates in that time). Each is recorded with its cause, as is a child killed by anyone
+// else.
 Json run_in_child(const SweepRun& run, const SweepVariant& variant, int memory_limit_mb,
                   double hard_limit_s);
 
