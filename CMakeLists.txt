@@ -16,6 +16,7 @@ option(MAPFBENCH_WERROR "Treat warnings as errors" OFF)
 set(MAPFBENCH_SANITIZE "" CACHE STRING "Sanitizer build: address|undefined|thread (empty: none)")
 option(MAPFBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MAPFBENCH_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(MAPFBENCH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; adds ASan and UBSan)" OFF)
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -43,6 +44,32 @@ if(MAPFBENCH_SANITIZE)
   target_compile_options(mapfbench_options INTERFACE -fsanitize=${MAPFBENCH_SANITIZE}
                                                      -fno-omit-frame-pointer -g)
   target_link_options(mapfbench_options INTERFACE -fsanitize=${MAPFBENCH_SANITIZE})
+endif()
+# Fuzzing: everything gets libFuzzer's coverage instrumentation, AddressSanitizer and UBSan (a
+# UBSan report aborts, so the fuzzer sees it); tests/fuzz/ links the fuzzers themselves.
+if(MAPFBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MAPFBENCH_FUZZ needs clang and libFuzzer (Debian: clang "
+                        "libclang-rt-dev): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  if(MAPFBENCH_SANITIZE)
+    message(FATAL_ERROR "MAPFBENCH_FUZZ brings its own sanitizers; leave MAPFBENCH_SANITIZE empty")
+  endif()
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=fuzzer)
+  check_cxx_source_compiles("#include <cstdint>
+#include <cstddef>
+extern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }"
+                            MAPFBENCH_HAVE_LIBFUZZER)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  if(NOT MAPFBENCH_HAVE_LIBFUZZER)
+    message(FATAL_ERROR "clang cannot link -fsanitize=fuzzer: install its runtime (Debian: "
+                        "libclang-rt-dev, or libclang-rt-<version>-dev)")
+  endif()
+  target_compile_options(mapfbench_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                     -fno-sanitize-recover=undefined
+                                                     -fno-omit-frame-pointer -g)
+  target_link_options(mapfbench_options INTERFACE -fsanitize=address,undefined)
 endif()
 
 # The framework: the MAPF model and the planner API, one static library. It is all a planner or

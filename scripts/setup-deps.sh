@@ -4,6 +4,7 @@
 # directly as root, through sudo otherwise.
 #   scripts/setup-deps.sh            install what is missing
 #   scripts/setup-deps.sh --check    only report; exit 1 if something is missing
+#   scripts/setup-deps.sh --fuzz     also clang and its libFuzzer runtime (tests/fuzz/)
 set -euo pipefail
 
 packages=(build-essential cmake libfmt-dev libcli11-dev libyaml-cpp-dev libtbb-dev
@@ -11,12 +12,14 @@ packages=(build-essential cmake libfmt-dev libcli11-dev libyaml-cpp-dev libtbb-d
           clang-format)
 
 check_only=0
-case "${1:-}" in
-  "") ;;
-  --check) check_only=1 ;;
-  -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  *) echo "setup-deps: unknown option '$1' (see --help)" >&2; exit 2 ;;
-esac
+for arg in "$@"; do
+  case "$arg" in
+    --check) check_only=1 ;;
+    --fuzz) packages+=(clang libclang-rt-dev) ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "setup-deps: unknown option '$arg' (see --help)" >&2; exit 2 ;;
+  esac
+done
 
 if ! command -v dpkg-query >/dev/null; then
   echo "setup-deps: not a Debian-based system (no dpkg-query); install these yourself: ${packages[*]}" >&2

@@ -51,3 +51,6 @@ add_test(NAME slurm_sweep
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900
                      ENVIRONMENT "MAPFBENCH_PYTHON=${Python3_EXECUTABLE}")
+
+# The fuzz targets' corpus replays (and, with MAPFBENCH_FUZZ, the libFuzzer binaries).
+add_subdirectory(fuzz)

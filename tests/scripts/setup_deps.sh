@@ -63,4 +63,12 @@ rc=$?
 set -e
 [[ $rc -eq 1 && "$out" == "setup-deps: missing: libfmt-dev clang-format" && ! -s "$log" ]] ||
   fail "--check: rc=$rc out=$out log=$(cat "$log")"
+# --fuzz adds clang and the libFuzzer runtime to the list.
+printf 'libclang-rt-dev\n' >"$tmp/missing"
+: >"$log"
+out="$(bash scripts/setup-deps.sh)"
+[[ "$out" == "setup-deps: all 12 packages present" && ! -s "$log" ]] || fail "without --fuzz: $out"
+FAKE_UID=0 bash scripts/setup-deps.sh --fuzz >/dev/null
+[[ "$(cat "$log")" == $'apt-get update\napt-get install -y --no-install-recommends libclang-rt-dev' ]] ||
+  fail "--fuzz install: $(cat "$log")"
 echo "setup_deps: ok"
