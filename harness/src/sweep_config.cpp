@@ -831,8 +831,13 @@ struct Layer {
 constexpr size_t kMaxIncludedFiles = 256;
 
 YAML::Node load_yaml(const std::string& text, const std::string& shown) {
+  // YAML counts a lone \r as a line break, yaml-cpp does not ("end of map not found" for a file
+  // written with old Mac line endings): each becomes \n, so line numbers stay what they were.
+  std::string normal = text;
+  for (size_t i = 0; i < normal.size(); ++i)
+    if (normal[i] == '\r' && (i + 1 == normal.size() || normal[i + 1] != '\n')) normal[i] = '\n';
   try {
-    return YAML::Load(text);
+    return YAML::Load(normal);
   } catch (const YAML::Exception& e) {
     // Every yaml-cpp failure (syntax, nesting too deep, a bad anchor) with its line.
     if (e.mark.line >= 0)

@@ -216,6 +216,11 @@ Json record_from_child(const ChildAnswer& a, const SweepRun& run, const SweepVar
 
 Json run_in_child(const SweepRun& run, const SweepVariant& variant, int memory_limit_mb,
                   double hard_limit_s) {
+  // The watchdog reads /proc: without it a memory limit would silently not be enforced.
+  if (memory_limit_mb > 0 && resident_pages(::getpid()) < 0)
+    return failure_record(run, variant, "error",
+                          "memory_limit_mb needs /proc/PID/statm to watch a run's resident "
+                          "memory, and this system has none");
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0)
     return failure_record(run, variant, "error",

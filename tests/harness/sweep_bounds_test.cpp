@@ -220,6 +220,20 @@ TEST(SweepBounds, BudgetMatchMayNameAnExpandedLabel) {
             "cfg.yaml:11: 'planners[1]' matches its own budget");
 }
 
+TEST(SweepBounds, AnyLineEndingAndAByteOrderMark) {
+  const std::string text = tiny_header() + "agents: [2, 3]\nplanners: [{planner: pibt}]\n";
+  for (const std::string eol : {"\r\n", "\r"})
+    for (const std::string bom : {"", "\xEF\xBB\xBF"}) {
+      std::string t = bom + text;
+      for (size_t p = t.find('\n'); p != std::string::npos; p = t.find('\n', p + eol.size()))
+        t.replace(p, 1, eol);
+      EXPECT_EQ(parse_cfg(t).maps[0].agents, (std::vector<int>{2, 3}));
+    }
+  // Line numbers count a lone \r as a line break too.
+  EXPECT_EQ(error_of("maps: [tiny-10-10.map]\rscenarios: {files: x}\ragents: [2]\ragents: [3]\r"),
+            "cfg.yaml:4: duplicate key 'agents' (first at line 3); give each key once");
+}
+
 TEST(SweepBounds, KillGraceIsASetting) {
   EXPECT_DOUBLE_EQ(parse_cfg(tiny_header() + "agents: [2]\n" + kPibt).kill_grace_s, 30.0);
   EXPECT_DOUBLE_EQ(
