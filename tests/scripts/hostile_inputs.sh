@@ -112,6 +112,10 @@ tr '\n' '\r' <tests/data/empty-8-8.map >"$tmp/cr.map"
 expect 0 "" "a map with CR-only line endings" "$bin" solve --map "$tmp/cr.map" "${scen8[@]}"
 echo "a map with CR-only line endings -> accepted, solved"
 
+tr '\n' '\r' <"$tmp/dup.yaml" | sed 's/agents: \[3\]\r//' >"$tmp/cr.yaml"
+expect 0 "" "a sweep config with CR-only line endings" "$bin" sweep "$tmp/cr.yaml" --dry-run
+echo "a sweep config with CR-only line endings -> accepted ($(tail -1 "$tmp/out"))"
+
 config match "agents: [2]\nplanners:\n  - planner: pibt\n    label: 'pibt-{max_steps}'\n    params: {max_steps: [100, 200]}\n  - planner: pibt\n    label: matched\n    params: {swap: true}\n    budget: {match: pibt-200}"
 expect 0 "" "budget: {match: an expanded label}" "$bin" sweep "$tmp/match.yaml" --dry-run
 [[ "$(grep -c ' matched .*budget=total_ms([0-9a-f]* pibt-200)' "$tmp/out")" -eq 2 ]] ||
