@@ -14,7 +14,6 @@
 #include <optional>
 #include <set>
 #include <sstream>
-#include <utility>
 
 #include "mapfbench/error.hpp"
 
@@ -55,14 +54,6 @@ Json slim(const Json& r) {
 // A result record: a JSON object with a string run_id.
 bool is_record(const Json& j) {
   return !j.is_discarded() && j.is_object() && j.contains("run_id") && j["run_id"].is_string();
-}
-
-// The run_id of a record line, for messages.
-std::string slim_id(const std::string& line) {
-  const Json j = Json::parse(line, nullptr, false);
-  return j.is_object() && j.contains("run_id") && j["run_id"].is_string()
-             ? j["run_id"].get<std::string>()
-             : "?";
 }
 
 void fsync_dir(const fs::path& dir) {
@@ -130,6 +121,18 @@ SweepLock::SweepLock(const std::string& dir) {
   fl.l_whence = SEEK_SET;
   if (::fcntl(fd_, F_SETLK, &fl) != 0) {
     const int err = errno;
+    if (err == ENOLCK || err == EOPNOTSUPP || err == ENOSYS || err == EINVAL) {
+      // A file system without record locks (some network mounts): refusing would make sweeps
+      // impossible there, so say what is not guarded and go on (still one sweep per folder
+      // within this process).
+      std::fprintf(stderr,
+                   "sweep: warning: %s: this file system cannot lock files (%s); make sure no "
+                   "other sweep writes this folder\n",
+                   path_.c_str(), std::strerror(err));
+      ::close(fd_);
+      fd_ = -1;
+      return;
+    }
     std::string owner = read_fd(fd_);
     struct flock who {};
     who.l_type = F_WRLCK;
@@ -217,9 +220,13 @@ SweepStore::SweepStore(const std::string& dir, bool resume) {
     const std::string text = slurp(path_);
     std::string tail;
     const auto lines = complete_lines(text, tail);
-    size_t keep = 0;                               // bytes of the good prefix
-    std::map<std::string, int> first_line;         // run_id -> 1-based line of its first record
-    std::optional<std::pair<int, int>> first_dup;  // (line, line of the earlier record)
+    size_t keep = 0;                        // bytes of the good prefix
+    std::map<std::string, int> first_line;  // run_id -> 1-based line of its first record
+    struct Duplicate {
+      int line, earlier;
+      std::string id;
+    };
+    std::optional<Duplicate> first_dup;
     size_t dups = 0;
     for (size_t i = 0; i < lines.size(); ++i) {
       if (lines[i].find_first_not_of(" \t\r") == std::string::npos) {
@@ -237,17 +244,17 @@ SweepStore::SweepStore(const std::string& dir, bool resume) {
       const std::string id = j["run_id"].get<std::string>();
       if (const auto [it, fresh] = first_line.emplace(id, int(i + 1)); !fresh) {
         ++dups;
-        if (!first_dup) first_dup = std::make_pair(int(i + 1), it->second);
+        if (!first_dup) first_dup = Duplicate{int(i + 1), it->second, id};
         continue;
       }
       records_[id] = slim(j);
     }
     if (first_dup)
-      throw Error(path_, first_dup->first,
+      throw Error(path_, first_dup->line,
                   fmt::format("run {} is recorded twice (also at line {}); {} in this file "
                               "repeat{} an earlier run, so two sweeps wrote it at once. Keep "
                               "one line per run_id, then resume",
-                              slim_id(lines[size_t(first_dup->first - 1)]), first_dup->second,
+                              first_dup->id, first_dup->earlier,
                               dups == 1 ? "1 record" : fmt::format("{} records", dups),
                               dups == 1 ? "s" : ""));
     if (keep < text.size()) {
