@@ -17,6 +17,7 @@ set(MAPFBENCH_SANITIZE "" CACHE STRING "Sanitizer build: address|undefined|threa
 option(MAPFBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MAPFBENCH_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(MAPFBENCH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; adds ASan and UBSan)" OFF)
+option(MAPFBENCH_BUILD_PYTHON "Build the Python bindings (python/, needs pybind11-dev)" ON)
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -24,6 +25,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+
+# The Python extension links the static libraries and component objects into a shared module.
+if(MAPFBENCH_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(cmake/MapfbenchComponents.cmake)
 include(cmake/GitRevision.cmake)
@@ -81,6 +87,14 @@ target_link_libraries(mapfbench_framework
   PUBLIC fmt::fmt yaml-cpp TBB::tbb nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE mapfbench_options)
 
+# The kernels: algorithms several planners share (the PIBT step and priorities, space-time A*,
+# reservation tables). Built on the framework alone, like the planners that use them.
+file(GLOB MAPFBENCH_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/src/*.cpp)
+add_library(mapfbench_kernels STATIC ${MAPFBENCH_KERNEL_SOURCES})
+target_include_directories(mapfbench_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kernels/include)
+target_link_libraries(mapfbench_kernels PUBLIC mapfbench_framework PRIVATE mapfbench_options)
+mapfbench_check_component_includes(kernels)
+
 # The experiment harness (runs, sweeps, result files, generators): built on the framework, used by
 # apps/, tests and benchmarks; never by a planner (mapfbench_check_component_includes below).
 file(GLOB MAPFBENCH_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/src/*.cpp)
@@ -93,8 +107,8 @@ target_compile_definitions(mapfbench_harness PRIVATE
 add_dependencies(mapfbench_harness mapfbench_git_rev)
 
 # Components: every folder under baselines/ and planners/ (found by a glob, so a new planner in
-# a new folder needs no edit here) is an OBJECT library that links the framework only; its
-# static registrars always link.
+# a new folder needs no edit here) is an OBJECT library that links the framework and the kernels
+# only; its static registrars always link.
 file(GLOB MAPFBENCH_COMPONENT_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/baselines/* ${CMAKE_CURRENT_SOURCE_DIR}/planners/*)
 list(SORT MAPFBENCH_COMPONENT_DIRS)
@@ -105,7 +119,7 @@ foreach(dir ${MAPFBENCH_COMPONENT_DIRS})
     if(TARGET mapfbench_${name})
       message(FATAL_ERROR "two component folders are named '${name}'; rename one of them")
     endif()
-    mapfbench_component_dir(mapfbench_${name} ${rel} mapfbench_framework)
+    mapfbench_component_dir(mapfbench_${name} ${rel} mapfbench_kernels)
     mapfbench_check_component_includes(${rel})
     if(TARGET mapfbench_${name})
       list(APPEND MAPFBENCH_PLANNER_COMPONENTS mapfbench_${name})  # installed (cmake/)
@@ -123,6 +137,9 @@ target_compile_definitions(mapfbench PRIVATE MAPFBENCH_VERSION="${PROJECT_VERSIO
 
 include(cmake/MapfbenchInstall.cmake)
 
+if(MAPFBENCH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(MAPFBENCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

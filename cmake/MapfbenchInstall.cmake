@@ -5,6 +5,7 @@
 #
 # Exported targets (namespace mapfbench::):
 #   mapfbench::framework   the MAPF model and the planner API (static library)
+#   mapfbench::kernels     algorithms several planners share: PIBT, space-time A* (static)
 #   mapfbench::harness     runs, sweeps, result files, generators (static library)
 #   mapfbench::components  every built-in planner and component: an INTERFACE target that links
 #                          their object files, so their static registrars are never dropped
@@ -18,6 +19,7 @@ include(CMakePackageConfigHelpers)
 # the repository root) are installed as they are.
 set(MAPFBENCH_INSTALL_LIBRARIES
     mapfbench_framework
+    mapfbench_kernels
     mapfbench_harness)
 
 set(MAPFBENCH_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mapfbench)
