@@ -67,7 +67,7 @@ set -e
 printf 'libclang-rt-dev\n' >"$tmp/missing"
 : >"$log"
 out="$(bash scripts/setup-deps.sh)"
-[[ "$out" == "setup-deps: all 12 packages present" && ! -s "$log" ]] || fail "without --fuzz: $out"
+[[ "$out" == "setup-deps: all 20 packages present" && ! -s "$log" ]] || fail "without --fuzz: $out"
 FAKE_UID=0 bash scripts/setup-deps.sh --fuzz >/dev/null
 [[ "$(cat "$log")" == $'apt-get update\napt-get install -y --no-install-recommends libclang-rt-dev' ]] ||
   fail "--fuzz install: $(cat "$log")"
