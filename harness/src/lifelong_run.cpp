@@ -96,6 +96,7 @@ Json base_lifelong_record(const RunSpec& spec, const std::string& run_id, const 
   r["seed"] = spec.seed;
   r["horizon"] = params.contains("horizon") ? params["horizon"] : Json(nullptr);
   r["threads"] = spec.threads;
+  r["threads_used"] = threads_used(spec.threads);
   r["time_limit_s"] = spec.time_limit_s;
   r["step_time_limit_ms"] =
       spec.step_time_limit_ms ? Json(*spec.step_time_limit_ms) : Json(nullptr);

@@ -79,6 +79,8 @@ Json error_record(const RunSpec& spec, const std::string& run_id, const std::str
 const char* git_revision();
 std::string host_name();
 const char* build_type();
+// The threads an arena of `threads` can actually get (the record's `threads_used`).
+int threads_used(int threads);
 
 // The benchmark data folder: $MAPF_BENCH_DIR, else ../shared/mapf-bench relative to the source
 // tree or the working directory when it exists; "" when none is found.
