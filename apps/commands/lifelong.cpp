@@ -7,6 +7,7 @@
 
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
+#include "mapfbench/harness/input_limits.hpp"
 #include "mapfbench/harness/lacam_format.hpp"
 #include "mapfbench/harness/lifelong_run.hpp"
 
@@ -132,16 +133,18 @@ const bool kRegistered = register_command(
       sub.add_option("--step-time-limit", o->step_time_limit,
                      "wall time one step may take, in ms (steps over it are counted as "
                      "step_overruns; the planner sees the step's end in its budget)")
-          ->transform(within<double>(greater_than(0.0)));
+          ->transform(within(step_time_limit_ms_range()));
       sub.add_option("--time-limit", o->time_limit, "time limit of the whole run, in seconds")
           ->capture_default_str()
-          ->transform(within<double>(greater_than(0.0)));
+          ->transform(within(time_limit_s_range()));
       sub.add_option("--seed", o->seed, "planner seed")
           ->capture_default_str()
           ->transform(within<uint64_t>({}));
-      sub.add_option("--threads,-t", o->threads, "threads for the planner")
+      sub.add_option("--threads,-t", o->threads,
+                     "threads for the planner (the record's threads_used says how many the "
+                     "machine gave)")
           ->capture_default_str()
-          ->transform(within<int>(at_least(1)));
+          ->transform(within(threads_range()));
       sub.add_option("--output,-o", o->output,
                      "write the executed solution in LaCAM format (mapf-visualizer) to FILE");
       sub.add_option("--events", o->events,

@@ -833,17 +833,10 @@ void lifelong_tasks(const Where& w, const YAML::Node& n, SweepLifelong& l, uint6
   check_keys(w, n, "'lifelong.tasks'", {"seeds", "errands", "count", "reveal"});
   if (n["seeds"]) l.tasks_seeds = seeds_of(w, n["seeds"], max_runs);
   if (n["errands"]) l.errands = as_positive_int(w, n["errands"], "lifelong.tasks.errands");
-  if (n["count"]) {
-    const long long c = as_int(w, n["count"], "lifelong.tasks.count");
-    if (c < 0 || c > std::numeric_limits<int>::max())
-      type_fail(w, n["count"], "lifelong.tasks.count", "an int >= 0 (0: 10 x agents)");
-    l.tasks = int(c);
-  }
-  if (n["reveal"]) {
-    l.reveal = as_float(w, n["reveal"], "lifelong.tasks.reveal");
-    if (!(l.reveal > 0) || !std::isfinite(l.reveal))
-      type_fail(w, n["reveal"], "lifelong.tasks.reveal", "a positive number");
-  }
+  // count 0 means 10 x agents.
+  if (n["count"]) l.tasks = number<int>(w, n["count"], "lifelong.tasks.count", at_least(0));
+  if (n["reveal"])
+    l.reveal = number<double>(w, n["reveal"], "lifelong.tasks.reveal", greater_than(0.0));
 }
 
 // `lifelong: {steps, scheduler, problems, tasks}` (docs/lifelong.md).

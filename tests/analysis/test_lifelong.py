@@ -4,11 +4,15 @@ import contextlib
 import io
 import json
 import os
+import sys
 import tempfile
 import unittest
 
-import tests.analysis  # noqa: F401  (puts analysis/ on the path)
-import lifelong
+from tests.analysis import ANALYSIS
+
+# analysis/lifelong.py is a script, not a module of the package: imported from its folder.
+sys.path.insert(0, ANALYSIS)
+import lifelong  # noqa: E402
 
 
 def record(label, agents, throughput, p99, seed=0, problem=None, map_name="wh", success=True):

@@ -92,7 +92,7 @@ TEST(SweepLifelong, Errors) {
   EXPECT_EQ(
       error_of("lifelong: {steps: 10, tasks: {reveal: 0}}\nmaps: [tiny-10-10.map]\nagents: [2]\n" +
                planners),
-      "cfg.yaml:1: 'lifelong.tasks.reveal' expects a positive number, got '0'");
+      "cfg.yaml:1: 'lifelong.tasks.reveal' expects a float > 0, got 0");
 }
 
 TEST(SweepLifelong, RunsAndResumes) {
