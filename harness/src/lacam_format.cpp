@@ -62,6 +62,14 @@ bool parse_config(const std::string& s, const Grid& g, Config& out, std::string&
   return true;
 }
 
+// "12:(..." : a timestep, a colon, and the first tuple.
+bool starts_with_timestep(const std::string& line) {
+  size_t i = line.find_first_not_of(" \t");
+  const size_t digits = i;
+  while (i < line.size() && line[i] >= '0' && line[i] <= '9') ++i;
+  return i != std::string::npos && i > digits && i < line.size() && line[i] == ':';
+}
+
 }  // namespace
 
 LacamResult make_lacam_result(const Instance& instance, const Solution& solution,
@@ -124,7 +132,7 @@ LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& so
   LacamResult r;
   std::string line, why;
   int line_no = 0;
-  bool in_solution = false;
+  bool in_solution = false, seen_key = false;
   auto to_i64 = [&](const std::string& v, const std::string& key) {
     try {
       size_t pos = 0;
@@ -139,6 +147,11 @@ LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& so
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
+    // mapf-visualizer also reads bare solutions: "t:(x,y),..." lines from the first line on.
+    if (!in_solution && !seen_key && starts_with_timestep(line)) {
+      in_solution = true;
+      r.has_header = false;
+    }
     if (in_solution) {
       const size_t colon = line.find(':');
       if (colon == std::string::npos)
@@ -156,6 +169,7 @@ LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& so
     if (eq == std::string::npos)
       throw Error(source, line_no, "expected key=value, got '" + line + "'");
     const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    seen_key = true;
     if (key == "agents")
       r.agents = int(to_i64(value, key));
     else if (key == "map_file")
@@ -184,7 +198,9 @@ LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& so
     }
     // Other keys (LaCAM3 writes a few more, e.g. checkpoints) are informational: skipped.
   }
-  if (!in_solution) throw Error(source, line_no + 1, "no 'solution=' section");
+  if (!in_solution)
+    throw Error(source, line_no + 1,
+                "no 'solution=' section (nor headerless 't:(x,y),...' lines from the first line)");
   return r;
 }
 

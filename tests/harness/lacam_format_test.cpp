@@ -87,8 +87,26 @@ TEST_F(LacamFormatTest, ReadsFilesWithExtraKeysCrlfAndSpaces) {
   EXPECT_EQ(r.solution[1], (Config{c(1, 0), c(3, 0)}));
 }
 
+TEST_F(LacamFormatTest, ReadsMapfVisualizersHeaderlessSolutions) {
+  std::istringstream in("0:(0,0),(3,1),\n1:(1,0),(3,0),\n2:(2,0),(3,0),\n");
+  const LacamResult r = read_lacam(in, *g_, "sol.txt");
+  EXPECT_FALSE(r.has_header);
+  EXPECT_EQ(r.solution, sol_);
+  EXPECT_EQ(r.agents, 0);
+  EXPECT_TRUE(r.goals.empty());
+  // The full format says it has a header; a bare solution is still checked line by line.
+  std::istringstream full(write(make_lacam_result(inst_, sol_, "pibt", 1, 0)));
+  EXPECT_TRUE(read_lacam(full, *g_, "sol.txt").has_header);
+  EXPECT_EQ(read_error("0:(0,0),(3,1),\n2:(1,0),(3,0),\n"),
+            "sol.txt:2: timestep 2 out of order (expected 1)");
+  EXPECT_EQ(read_error("0:(0,0),(3,1),\nagents=2\n"),
+            "sol.txt:2: expected 't:(x,y),...' in the solution, got 'agents=2'");
+}
+
 TEST_F(LacamFormatTest, ReaderErrors) {
-  EXPECT_EQ(read_error("agents=2\n"), "sol.txt:2: no 'solution=' section");
+  EXPECT_EQ(read_error("agents=2\n"),
+            "sol.txt:2: no 'solution=' section (nor headerless 't:(x,y),...' lines from the "
+            "first line)");
   EXPECT_EQ(read_error("agents=2\ngarbage\n"), "sol.txt:2: expected key=value, got 'garbage'");
   EXPECT_EQ(read_error("agents=two\n"),
             "sol.txt:1: bad value 'two' for agents (expected a number)");

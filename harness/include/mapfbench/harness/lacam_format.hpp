@@ -25,6 +25,9 @@ struct LacamResult {
   Config starts;
   Config goals;
   Solution solution;
+  // False for a bare solution (lines `t:(x,y),...` only, which mapf-visualizer also reads):
+  // then every other field is unknown (0 or empty).
+  bool has_header = true;
 };
 
 // Fills agents/map_file/starts/goals/soc/makespan/bounds from the instance and solution.
@@ -32,7 +35,7 @@ LacamResult make_lacam_result(const Instance& instance, const Solution& solution
                               const std::string& solver, double comp_time_ms, uint64_t seed);
 void write_lacam(std::ostream& out, const Grid& grid, const LacamResult& result);
 void save_lacam(const std::string& path, const Grid& grid, const LacamResult& result);
-// Errors name `source` and the line.
+// Reads the full format, or a bare solution without header. Errors name `source` and the line.
 LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& source);
 LacamResult load_lacam(const std::string& path, const Grid& grid);
 
