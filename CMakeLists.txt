@@ -23,6 +23,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 include(cmake/MapfbenchComponents.cmake)
 include(cmake/GitRevision.cmake)
@@ -59,7 +60,9 @@ target_link_libraries(mapfbench_framework
 file(GLOB MAPFBENCH_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/src/*.cpp)
 add_library(mapfbench_harness STATIC ${MAPFBENCH_HARNESS_SOURCES} ${MAPFBENCH_GIT_REV_SOURCE})
 target_include_directories(mapfbench_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness/include)
-target_link_libraries(mapfbench_harness PUBLIC mapfbench_framework PRIVATE mapfbench_options)
+# zlib: the deflate stream of the PNG replay images (harness/src/png.cpp).
+target_link_libraries(mapfbench_harness PUBLIC mapfbench_framework PRIVATE ZLIB::ZLIB
+                                        mapfbench_options)
 target_compile_definitions(mapfbench_harness PRIVATE
   MAPFBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   MAPFBENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

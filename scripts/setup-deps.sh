@@ -2,21 +2,24 @@
 # Installs the Debian packages mapfbench needs that are missing, and nothing else. Idempotent:
 # when every package is present it does nothing at all (no apt-get update). Runs apt-get
 # directly as root, through sudo otherwise.
-#   scripts/setup-deps.sh            install what is missing
-#   scripts/setup-deps.sh --check    only report; exit 1 if something is missing
+#   scripts/setup-deps.sh                 install what is missing
+#   scripts/setup-deps.sh --check         only report; exit 1 if something is missing
+#   scripts/setup-deps.sh --with-browser  also chromium, for the replay page's browser test
 set -euo pipefail
 
 packages=(build-essential cmake libfmt-dev libcli11-dev libyaml-cpp-dev libtbb-dev
-          libbenchmark-dev libgtest-dev nlohmann-json3-dev python3-matplotlib python3-numpy
-          clang-format)
+          libbenchmark-dev libgtest-dev nlohmann-json3-dev zlib1g-dev python3-matplotlib
+          python3-numpy clang-format)
 
 check_only=0
-case "${1:-}" in
-  "") ;;
-  --check) check_only=1 ;;
-  -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  *) echo "setup-deps: unknown option '$1' (see --help)" >&2; exit 2 ;;
-esac
+for arg in "$@"; do
+  case "$arg" in
+    --check) check_only=1 ;;
+    --with-browser) packages+=(chromium) ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "setup-deps: unknown option '$arg' (see --help)" >&2; exit 2 ;;
+  esac
+done
 
 if ! command -v dpkg-query >/dev/null; then
   echo "setup-deps: not a Debian-based system (no dpkg-query); install these yourself: ${packages[*]}" >&2

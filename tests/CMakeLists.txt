@@ -4,8 +4,9 @@ include(GoogleTest)
 
 file(GLOB_RECURSE MAPFBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(mapfbench_tests ${MAPFBENCH_TEST_SOURCES})
+find_package(ZLIB REQUIRED)  # the replay test decodes the PNGs it encodes
 target_link_libraries(mapfbench_tests PRIVATE mapfbench_all_components mapfbench_harness GTest::gtest
-                                              GTest::gtest_main mapfbench_options)
+                                              GTest::gtest_main ZLIB::ZLIB mapfbench_options)
 target_include_directories(mapfbench_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(mapfbench_tests PRIVATE
   MAPFBENCH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -30,5 +31,7 @@ foreach(script ${MAPFBENCH_SCRIPT_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME script_${name} COMMAND bash ${script} $<TARGET_FILE:mapfbench>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(script_${name} PROPERTIES ENVIRONMENT "MAPFBENCH_PYTHON=${Python3_EXECUTABLE}")
+  # Exit 77: skipped (e.g. the replay's browser test where no Chromium is installed).
+  set_tests_properties(script_${name} PROPERTIES ENVIRONMENT "MAPFBENCH_PYTHON=${Python3_EXECUTABLE}"
+                                                 SKIP_RETURN_CODE 77)
 endforeach()

@@ -40,7 +40,7 @@ export PATH="$fake:$PATH"
 # All present: no apt-get at all.
 : >"$tmp/missing"
 out="$(bash scripts/setup-deps.sh)"
-[[ "$out" == "setup-deps: all 12 packages present" ]] || fail "unexpected: $out"
+[[ "$out" == "setup-deps: all 13 packages present" ]] || fail "unexpected: $out"
 [[ ! -s "$log" ]] || fail "apt-get ran although nothing was missing: $(cat "$log")"
 
 # Two missing, as root: update, then install exactly those two.
@@ -63,4 +63,14 @@ rc=$?
 set -e
 [[ $rc -eq 1 && "$out" == "setup-deps: missing: libfmt-dev clang-format" && ! -s "$log" ]] ||
   fail "--check: rc=$rc out=$out log=$(cat "$log")"
+# --with-browser adds chromium (the replay page's browser test), and only that.
+printf 'chromium\n' >"$tmp/missing"
+: >"$log"
+FAKE_UID=0 bash scripts/setup-deps.sh --with-browser >/dev/null
+[[ "$(cat "$log")" == $'apt-get update\napt-get install -y --no-install-recommends chromium' ]] ||
+  fail "--with-browser: $(cat "$log")"
+: >"$log"
+out="$(bash scripts/setup-deps.sh)"
+[[ "$out" == "setup-deps: all 13 packages present" && ! -s "$log" ]] ||
+  fail "chromium is not needed without --with-browser: $out $(cat "$log")"
 echo "setup_deps: ok"
