@@ -1,10 +1,13 @@
 // `mapfbench solve`: one planner on one instance; the result record is the last stdout line.
+#include <fmt/format.h>
+
 #include <iostream>
 
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
 #include "mapfbench/harness/lacam_format.hpp"
 #include "mapfbench/harness/run.hpp"
+#include "mapfbench/harness/sweep_solutions.hpp"
 
 namespace mapfbench::cli {
 namespace {
@@ -17,7 +20,30 @@ struct SolveOptions {
   double time_limit = 60.0;
   std::vector<std::string> sets;
   bool quiet = false;
+  bool no_warmup = false;
 };
+
+// --output: the valid solution; for a failed run the planner's partial (or rejected) solution
+// marked solved=0, or nothing at all when it returned none; stderr says which.
+void write_output(const std::string& path, const RunOutcome& out) {
+  const Json& rec = out.record;
+  const bool success = rec["success"].get<bool>();
+  const std::string why = rec["error"].is_string() ? rec["error"].get<std::string>() : "";
+  const auto lr = lacam_result_of(out, rec);
+  if (!lr) {
+    std::cerr << fmt::format(
+        "solve: no solution written to {}: the run ended with status {} ({}) and "
+        "returned no solution\n",
+        path, rec["status"].get<std::string>(), why);
+    return;
+  }
+  save_lacam(path, *out.instance->grid, *lr);
+  if (!success)
+    std::cerr << fmt::format(
+        "solve: the run ended with status {} ({}); wrote what the planner returned "
+        "(timesteps 0..{}), marked solved=0, to {}\n",
+        rec["status"].get<std::string>(), why, lr->solution.size() - 1, path);
+}
 
 const bool kRegistered = register_command(
     "solve", "Run one planner on one instance, validate, print the result as JSON", 10,
@@ -40,6 +66,8 @@ const bool kRegistered = register_command(
           ->check(CLI::PositiveNumber);
       sub.add_option("--output,-o", o->output, "write the solution in LaCAM format to FILE");
       sub.add_option("--label", o->label, "label recorded in the result (default: planner)");
+      sub.add_flag("--no-warmup", o->no_warmup,
+                   "time a cold start: no untimed warm-up solve first (docs/sweeps.md, Timing)");
       return [o]() {
         RunSpec spec;
         spec.planner = o->planner;
@@ -61,15 +89,11 @@ const bool kRegistered = register_command(
         spec.seed = o->seed;
         spec.threads = o->threads;
         spec.time_limit_s = o->time_limit;
+        spec.warm_up = !o->no_warmup;
         RunOutcome out = run_one(spec);
         if (!o->output.empty()) {
-          const auto& inst = *out.instance;
-          Solution sol = out.solution;
-          LacamResult lr = make_lacam_result(
-              inst, sol, spec.planner,
-              out.record["tnbe_ms"].is_number() ? out.record["total_ms"].get<double>() : 0.0,
-              spec.seed);
-          save_lacam(o->output, *inst.grid, lr);
+          write_output(o->output, out);
+          if (lacam_result_of(out, out.record)) out.record["solution_file"] = o->output;
         }
         std::cout << out.record.dump() << std::endl;
         return out.record["success"].get<bool>() ? 0 : 1;

@@ -84,10 +84,12 @@ const bool kRegistered = register_command(
                                       o->jobs, o->shard.empty() ? "" : " --shard " + o->shard,
                                       o->resume ? " --resume" : "");
         const SweepSummary s = run_sweep(cfg, plan, so);
+        // Name the shard only when one was asked for: "shard 0/1" is noise.
+        const std::string where = sn > 1 ? fmt::format(" in shard {}/{}", si, sn) : "";
         std::fprintf(stderr,
-                     "sweep: %zu runs in shard %d/%d: %zu already recorded, %zu ran, %zu not "
-                     "solved/valid, %.1f s; results in %s/results.jsonl\n",
-                     s.planned, si, sn, s.skipped, s.ran, s.failed, s.seconds, out.c_str());
+                     "sweep: %zu runs%s: %zu already recorded, %zu ran, %zu not solved/valid, "
+                     "%.1f s; results in %s/results.jsonl\n",
+                     s.planned, where.c_str(), s.skipped, s.ran, s.failed, s.seconds, out.c_str());
         return 0;
       };
     });

@@ -2,12 +2,16 @@
 #include "mapfbench/harness/run.hpp"
 
 #include <fmt/format.h>
+#include <malloc.h>
+#include <sys/resource.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <limits>
+#include <mutex>
 
 #include "fnv1a.hpp"
 #include "mapfbench/distance_table.hpp"
@@ -103,11 +107,13 @@ Json base_record(const RunSpec& spec, const std::string& run_id, const Json& par
   r["valid"] = false;
   r["status"] = "error";
   r["error"] = nullptr;
-  for (const char* k : {"tnbe_ms", "total_ms", "soc", "soc_lb", "makespan", "makespan_lb"})
+  for (const char* k :
+       {"tnbe_ms", "total_ms", "warmup_ms", "soc", "soc_lb", "makespan", "makespan_lb"})
     r[k] = nullptr;
   r["steps"] = 0;
   for (const char* k : {"step_ms_p50", "step_ms_p99", "step_ms_max"}) r[k] = nullptr;
-  r["stats"] = Json::object();
+  r["stats"] = {{"improvements", Json::array()}};
+  r["solution_file"] = nullptr;
   r["git_rev"] = git_revision();
   r["host"] = host_name();
   r["build_type"] = build_type();
@@ -128,8 +134,15 @@ namespace {
 struct TimedSolve {
   PlanResult result;
   double total_ms = 0;
-  std::string error;  // set when the planner threw
+  long page_faults = 0;  // minor faults of the process during solve()
+  std::string error;     // set when the planner threw
 };
+
+long minor_faults() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_minflt;
+}
 
 // Solves with the harness's threads and clock: the observer starts here, with the instance
 // already in memory, and a matched refinement budget starts at the first action.
@@ -147,12 +160,14 @@ TimedSolve solve_timed(const RunSpec& spec, Planner& planner, const Instance& in
       budget.impose_deadline(std::max(Clock::now(), until));
     };
   }
+  const long faults = minor_faults();
   try {
     arena.execute([&] { s.result = planner.solve(instance, budget, obs); });
   } catch (const std::exception& e) {
     s.error = std::string("planner threw: ") + e.what();
   }
   s.total_ms = obs.elapsed_ms();
+  s.page_faults = minor_faults() - faults;
   // The callback refers to this frame's budget.
   obs.on_first_action = nullptr;
   return s;
@@ -162,11 +177,11 @@ void record_times(Json& r, const TimedSolve& s, const Observer& obs) {
   r["total_ms"] = s.total_ms;
   if (obs.first_action_ms()) r["tnbe_ms"] = *obs.first_action_ms();
   r["stats"] = s.result.stats.is_object() ? s.result.stats : Json::object();
-  if (!obs.improvements().empty()) {
-    Json imp = Json::array();
-    for (const auto& i : obs.improvements()) imp.push_back({i.ms, i.soc});
-    r["stats"]["improvements"] = imp;
-  }
+  // Always a list, empty when the planner reported no solution (online planners never do).
+  Json imp = Json::array();
+  for (const auto& i : obs.improvements()) imp.push_back({i.ms, i.soc});
+  r["stats"]["improvements"] = imp;
+  r["stats"]["page_faults"] = s.page_faults;
   if (!obs.step_ms().empty()) {
     const auto st = summarize_steps(obs.step_ms());
     r["step_ms_p50"] = st.p50;
@@ -177,36 +192,64 @@ void record_times(Json& r, const TimedSolve& s, const Observer& obs) {
 }
 
 // Status, error and costs; a solution counts only once the independent validator accepts it.
-// Returns the solution when it is valid, else an empty one.
-Solution record_outcome(Json& r, TimedSolve& s, const Instance& instance, DistanceTable& dist) {
+// The valid solution goes to out.solution; what a failed run returned to out.partial.
+void record_outcome(Json& r, TimedSolve& s, const Instance& instance, DistanceTable& dist,
+                    RunOutcome& out) {
   if (!s.error.empty()) {
     r["status"] = "error";
     r["error"] = s.error;
-    return {};
+    return;
   }
   const PlanResult& result = s.result;
   r["status"] = to_string(result.status);
+  // The returned solution's length, solved or not: how far a failed run got.
   r["steps"] = result.solution.empty() ? 0 : int(result.solution.size()) - 1;
   if (result.status != Status::solved) {
     r["error"] = result.message.empty() ? Json(to_string(result.status)) : Json(result.message);
-    return {};
+    out.partial = std::move(s.result.solution);
+    return;
   }
   if (auto v = validate(instance, result.solution)) {
     r["status"] = "failed";
     r["error"] = std::string("invalid solution (") + to_string(v->kind) + "): " + v->message;
-    return {};
+    out.partial = std::move(s.result.solution);
+    return;
   }
   const Metrics m = compute_metrics(instance, result.solution, &dist);
   r["valid"] = true;
   r["success"] = true;
   r["soc"] = m.soc;
   r["makespan"] = m.makespan;
-  return std::move(s.result.solution);
+  out.solution = std::move(s.result.solution);
 }
 
 }  // namespace
 
+void keep_freed_memory() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    // glibc returns a freed block that was mmap'ed, and the heap's free top, to the kernel;
+    // the next run then faults the same amount of memory in again (~1000 faults, several ms
+    // on a virtual machine, for 200 agents), but only if the previous run freed it. Keeping
+    // everything makes a run's page faults depend on the largest run so far, not on the last.
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  });
+}
+
+double warm_up_run(const RunSpec& spec, const Instance& instance) {
+  RunSpec warm = spec;
+  ResolvedPlanner rp = resolve_planner(warm);
+  // Refinement touches little new memory; its first solution is what the timed run's TNBE
+  // measures, so an anytime planner stops there.
+  warm.refine_budget_s.reset();
+  if (rp.planner->capabilities().anytime) warm.refine_budget_s = 0.0;
+  Observer obs;
+  return solve_timed(warm, *rp.planner, instance, obs).total_ms;
+}
+
 RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance) {
+  keep_freed_memory();
   ResolvedPlanner rp = resolve_planner(spec);
   const std::string run_id = make_run_id(spec, rp.params);
   if (!instance)
@@ -216,6 +259,7 @@ RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance
   RunOutcome out;
   out.instance = instance;
   Json r = base_record(spec, run_id, rp.params, rp.components);
+  if (spec.warm_up) r["warmup_ms"] = warm_up_run(spec, *instance);
   Observer obs;
   TimedSolve solved = solve_timed(spec, *rp.planner, *instance, obs);
   record_times(r, solved, obs);
@@ -226,7 +270,7 @@ RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance
   r["soc_lb"] = bounds.soc_lb;
   r["makespan_lb"] = bounds.makespan_lb;
 
-  out.solution = record_outcome(r, solved, *instance, dist);
+  record_outcome(r, solved, *instance, dist, out);
   out.record = std::move(r);
   return out;
 }

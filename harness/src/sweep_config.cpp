@@ -640,6 +640,27 @@ void parse_memory_limit(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
   cfg.memory_limit_mb = int(mb);
 }
 
+void parse_warmup(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (!v) return;
+  if (!v.node.IsScalar()) type_fail(*v.where, v.node, "warmup", "true or false");
+  try {
+    cfg.warmup = v.node.as<bool>();
+  } catch (const YAML::Exception&) {
+    type_fail(*v.where, v.node, "warmup", "true or false");
+  }
+}
+
+void parse_save_solutions(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (!v) return;
+  const std::string s = as_string(*v.where, v.node, "save_solutions");
+  if (s == "true" || s == "failed" || s == "none")
+    cfg.save_solutions = s;
+  else if (s == "false")
+    cfg.save_solutions = "none";
+  else
+    type_fail(*v.where, v.node, "save_solutions", "true, failed or none");
+}
+
 void parse_horizons(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
   if (v) cfg.horizons = int_values(*v.where, v.node, "horizons");
 }
@@ -740,6 +761,8 @@ constexpr TopKey kTopKeys[] = {
     {"threads", Pass::kSettings, parse_threads},
     {"isolation", Pass::kSettings, parse_isolation},
     {"memory_limit_mb", Pass::kSettings, parse_memory_limit},
+    {"warmup", Pass::kSettings, parse_warmup},
+    {"save_solutions", Pass::kSettings, parse_save_solutions},
     {"planners", Pass::kPlanners, parse_planners},
 };
 

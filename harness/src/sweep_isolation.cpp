@@ -33,7 +33,7 @@ Json failure_record(const SweepRun& run, const SweepVariant& variant, const std:
 }
 
 Json run_in_process(const SweepRun& run, const SweepVariant& variant,
-                    std::shared_ptr<const Instance>& cache) {
+                    std::shared_ptr<const Instance>& cache, const OutcomeHook& hook) {
   try {
     if (!cache || cache->map_path != run.spec.map_path || cache->scen_path != run.spec.scen_path ||
         cache->num_agents() != run.spec.agents)
@@ -45,6 +45,7 @@ Json run_in_process(const SweepRun& run, const SweepVariant& variant,
           fmt::format("internal: run_id {} at expansion but {} at run time (resolved "
                       "parameters changed between the two)",
                       run.run_id, out.record["run_id"].get<std::string>()));
+    if (hook) hook(out, out.record);
     return out.record;
   } catch (const std::bad_alloc&) {
     return failure_record(run, variant, "error", "out of memory (std::bad_alloc)");
@@ -74,7 +75,7 @@ std::string signal_text(int sig) {
 
 // The child's side: run, send the record, and leave without running the parent's destructors.
 [[noreturn]] void run_child(int fd, pid_t parent, const SweepRun& run, const SweepVariant& variant,
-                            int memory_limit_mb) {
+                            int memory_limit_mb, const OutcomeHook& hook) {
   // If the sweep is killed (kill -9, a preempted Slurm task), its runs die with it instead of
   // planning on for minutes and stealing cores from the resumed sweep's timings.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -85,7 +86,7 @@ std::string signal_text(int sig) {
     ::setrlimit(RLIMIT_AS, &lim);
   }
   std::shared_ptr<const Instance> cache;
-  Json r = run_in_process(run, variant, cache);
+  Json r = run_in_process(run, variant, cache, hook);
   write_all(fd, r.dump());
   ::close(fd);
   ::_exit(0);
@@ -156,7 +157,7 @@ Json record_from_child(const ChildAnswer& a, const SweepRun& run, const SweepVar
 }  // namespace
 
 Json run_in_child(const SweepRun& run, const SweepVariant& variant, int memory_limit_mb,
-                  double hard_limit_s) {
+                  double hard_limit_s, const OutcomeHook& hook) {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0)
     return failure_record(run, variant, "error",
@@ -171,7 +172,7 @@ Json run_in_child(const SweepRun& run, const SweepVariant& variant, int memory_l
   }
   if (pid == 0) {
     ::close(fds[0]);
-    run_child(fds[1], parent, run, variant, memory_limit_mb);
+    run_child(fds[1], parent, run, variant, memory_limit_mb, hook);
   }
   ::close(fds[1]);
   return record_from_child(wait_for_child(pid, fds[0], hard_limit_s), run, variant, memory_limit_mb,

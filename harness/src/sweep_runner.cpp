@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "mapfbench/harness/sweep_isolation.hpp"
 #include "mapfbench/harness/sweep_progress.hpp"
 #include "mapfbench/harness/sweep_snapshot.hpp"
+#include "mapfbench/harness/sweep_solutions.hpp"
 #include "mapfbench/harness/sweep_store.hpp"
 
 namespace mapfbench {
@@ -84,22 +86,81 @@ SweepSummary count_shard_runs(const SweepPlan& plan, const std::vector<size_t>& 
   return sum;
 }
 
+// The runs still to do, in plan order, with what the ETA's cost model knows of each, and each
+// plan run's position among them.
+struct Todo {
+  std::vector<RunCostKey> keys;
+  std::vector<size_t> position;  // per plan run; kNone when recorded already or not in the shard
+  static constexpr size_t kNone = size_t(-1);
+};
+
+Todo runs_to_do(const SweepPlan& plan, const std::vector<size_t>& units, const SweepStore& store) {
+  Todo t;
+  t.position.assign(plan.runs.size(), Todo::kNone);
+  for (size_t u : units)
+    for (size_t i : plan.units[u]) {
+      const SweepRun& r = plan.runs[i];
+      if (store.contains(r.run_id)) continue;
+      t.position[i] = t.keys.size();
+      t.keys.push_back(RunCostKey{r.map_name, r.spec.label, r.spec.agents, r.spec.time_limit_s});
+    }
+  return t;
+}
+
 // What the workers of one sweep share: they take units from `next` until none is left or one
 // of them hit a fatal error.
 struct SweepWork {
   SweepWork(const SweepConfig& c, const SweepPlan& p, const std::vector<size_t>& u, SweepStore& s,
-            SweepProgress& pr)
-      : cfg(c), plan(p), units(u), store(s), progress(pr) {}
+            SweepProgress& pr, const Todo& t, std::string out)
+      : cfg(c), plan(p), units(u), store(s), progress(pr), todo(t), out_dir(std::move(out)) {}
 
   const SweepConfig& cfg;
   const SweepPlan& plan;
   const std::vector<size_t>& units;  // the shard's, in plan order
   SweepStore& store;
   SweepProgress& progress;
+  const Todo& todo;
+  std::string out_dir;
   std::atomic<size_t> next{0}, ran{0}, failed{0};
   std::mutex fatal_mutex;
   std::exception_ptr fatal;
 };
+
+// What one worker carries from run to run: the last instance it loaded, and the (instance,
+// planner variant) pairs it has warmed up on.
+struct WorkerState {
+  std::shared_ptr<const Instance> cache;
+  std::set<std::string> warmed;
+};
+
+// Whether the run starts with an untimed warm-up. A forked child is a fresh process, so always;
+// in this process, once per instance and planner variant: its repeats (seeds) then find the
+// process as the warm-up left it, and so does the first timed run.
+bool needs_warm_up(const SweepWork& w, const SweepRun& run, WorkerState& state) {
+  if (!w.cfg.warmup) return false;
+  if (w.cfg.isolation == "process") return true;
+  const std::string key = fmt::format("{}\n{}\n{}\n{}\n{}", run.spec.map_path, run.spec.scen_path,
+                                      run.spec.agents, run.variant, run.spec.threads);
+  return state.warmed.insert(key).second;
+}
+
+// Writes the run's solution when `save_solutions` asks for it, judging the run as the sweep
+// will record it (after the overrun check). A file that cannot be written is a warning and a
+// note in the record: the run itself is not lost.
+OutcomeHook solution_hook(const SweepWork& w, const SweepRun& run) {
+  if (w.cfg.save_solutions == "none") return {};
+  return [&w, limit = run.spec.time_limit_s](const RunOutcome& out, Json& record) {
+    apply_overrun_check(record, limit);
+    if (!keeps_solution(w.cfg.save_solutions, record)) return;
+    try {
+      save_run_solution(w.out_dir, out, record);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "sweep: warning: run %s: solution not saved: %s\n",
+                   record["run_id"].get<std::string>().c_str(), e.what());
+      record["stats"]["solution_error"] = e.what();
+    }
+  };
+}
 
 // Sets the refinement budget of a matched run from its matched run's record; the error record
 // when there is no budget to match.
@@ -117,38 +178,43 @@ std::optional<Json> apply_matched_budget(const SweepWork& w, SweepRun& run) {
 }
 
 // Runs one planned run (in a child under process isolation) and checks its time afterwards.
-Json record_of(const SweepWork& w, const SweepRun& planned,
-               std::shared_ptr<const Instance>& cache) {
+Json record_of(const SweepWork& w, const SweepRun& planned, WorkerState& state) {
   SweepRun run = planned;
   if (run.matched)
     if (auto failed = apply_matched_budget(w, run)) return std::move(*failed);
+  run.spec.warm_up = needs_warm_up(w, run, state);
   const SweepVariant& variant = w.plan.variants[run.variant];
+  const OutcomeHook hook = solution_hook(w, run);
   Json record;
   if (w.cfg.isolation == "process") {
-    const double hard = run.spec.time_limit_s * 1.5 + 30.0;
-    record = run_in_child(run, variant, w.cfg.memory_limit_mb, hard);
+    // The child's warm-up counts against the hard deadline too.
+    const double hard = run.spec.time_limit_s * (run.spec.warm_up ? 3.0 : 1.5) + 30.0;
+    record = run_in_child(run, variant, w.cfg.memory_limit_mb, hard, hook);
   } else {
-    record = run_in_process(run, variant, cache);
+    record = run_in_process(run, variant, state.cache, hook);
   }
   apply_overrun_check(record, run.spec.time_limit_s);
   return record;
 }
 
 // The runs of one unit in order (a matched run first), each recorded before the next starts.
-void run_unit(SweepWork& w, size_t unit, std::shared_ptr<const Instance>& cache) {
+void run_unit(SweepWork& w, size_t unit, WorkerState& state) {
   for (size_t i : w.plan.units[unit]) {
     const SweepRun& planned = w.plan.runs[i];
     if (w.store.contains(planned.run_id)) continue;
-    const Json record = record_of(w, planned, cache);
+    const auto start = std::chrono::steady_clock::now();
+    const Json record = record_of(w, planned, state);
     w.store.append(record);
     ++w.ran;
     if (!ok(record)) ++w.failed;
-    w.progress.done(!ok(record));
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (w.todo.position[i] != Todo::kNone) w.progress.done(w.todo.position[i], !ok(record), s);
   }
 }
 
 void work(SweepWork& w) {
-  std::shared_ptr<const Instance> cache;
+  WorkerState state;
   for (;;) {
     const size_t k = w.next.fetch_add(1);
     if (k >= w.units.size()) return;
@@ -157,7 +223,7 @@ void work(SweepWork& w) {
       if (w.fatal) return;
     }
     try {
-      run_unit(w, w.units[k], cache);
+      run_unit(w, w.units[k], state);
     } catch (...) {
       // Only the store can fail here (disk full, ...): stop every worker, keep what is written.
       std::lock_guard<std::mutex> lock(w.fatal_mutex);
@@ -192,9 +258,11 @@ SweepSummary run_sweep(const SweepConfig& cfg, const SweepPlan& plan, const Swee
   write_snapshot(cfg, plan, o, units.size());
   SweepSummary sum = count_shard_runs(plan, units, store);
 
-  SweepProgress progress(sum.planned - sum.skipped, sum.skipped, o.progress);
-  SweepWork w(cfg, plan, units, store, progress);
-  run_workers(w, std::max(1, std::min<int>(o.jobs, int(units.size()))));
+  const Todo todo = runs_to_do(plan, units, store);
+  const int jobs = std::max(1, std::min<int>(o.jobs, int(units.size())));
+  SweepProgress progress(todo.keys, sum.skipped, o.progress, jobs);
+  SweepWork w(cfg, plan, units, store, progress, todo, o.out_dir);
+  run_workers(w, jobs);
   progress.finish();
   if (w.fatal) std::rethrow_exception(w.fatal);
   sum.ran = w.ran;

@@ -202,6 +202,8 @@ Json sweep_snapshot(const SweepConfig& cfg, const SweepPlan& plan, const Json& i
   sweep["threads"] = cfg.threads;
   sweep["isolation"] = cfg.isolation;
   sweep["memory_limit_mb"] = cfg.memory_limit_mb;
+  sweep["warmup"] = cfg.warmup;
+  sweep["save_solutions"] = cfg.save_solutions;
   sweep["planners"] = planners_json(cfg, plan);
 
   Json out = Json::object();

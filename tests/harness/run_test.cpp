@@ -114,6 +114,47 @@ TEST(RunOne, BadParametersAreBadInput) {
   }
 }
 
+TEST(RunOne, AFailedRunCountsTheStepsItReturnedAndKeepsThem) {
+  // The schema: `steps` is the returned solution's length, solved or not (how far a failed run
+  // got); the partial solution is kept for the solution files, never as a valid one.
+  RunSpec s;
+  s.planner = "pibt";
+  s.params.emplace_back("max_steps", YAML::Node(2));
+  s.param_sources.push_back("test");
+  s.map_path = testing::data_path("empty-8-8.map");
+  s.scen_path = testing::data_path("empty-8-8-random-1.scen");
+  s.agents = 8;
+  const RunOutcome out = run_one(s);
+  EXPECT_EQ(out.record["status"], "failed");
+  EXPECT_EQ(out.record["steps"], 2);
+  EXPECT_EQ(out.record["soc"], nullptr);
+  EXPECT_TRUE(out.solution.empty());
+  EXPECT_EQ(out.partial.size(), 3u);
+  EXPECT_EQ(out.record["stats"]["improvements"], Json::array());
+}
+
+TEST(RunOne, OnlinePlannersRecordAnEmptyImprovementsList) {
+  RunSpec s = corridor_spec("fhhf");
+  const Json r = run_one(s).record;
+  EXPECT_TRUE(r["success"].get<bool>()) << r.dump();
+  EXPECT_EQ(r["stats"]["improvements"], Json::array());
+  EXPECT_TRUE(r["stats"]["page_faults"].is_number_integer());
+}
+
+TEST(RunOne, AWarmUpSolvesFirstAndLeavesTheResultAlone) {
+  RunSpec s = corridor_spec("pibt");
+  const Json cold = run_one(s).record;
+  s.warm_up = true;
+  const Json warm = run_one(s).record;
+  EXPECT_EQ(cold["warmup_ms"], nullptr);
+  ASSERT_TRUE(warm["warmup_ms"].is_number());
+  EXPECT_GT(warm["warmup_ms"].get<double>(), 0.0);
+  // The same run (the warm-up is how it is timed, not what it is), with the same result.
+  EXPECT_EQ(warm["run_id"], cold["run_id"]);
+  EXPECT_EQ(warm["soc"], cold["soc"]);
+  EXPECT_EQ(warm["steps"], cold["steps"]);
+}
+
 TEST(RunOne, RunIdDependsOnWhatDeterminesTheResult) {
   const RunSpec a = corridor_spec("pibt");
   RunSpec b = a;

@@ -27,7 +27,7 @@ TEST(SweepConfig, UnknownTopLevelKeyNamesFileLineAndAcceptedKeys) {
   EXPECT_EQ(error_of(tiny_header() + "agent: [2]\nplanners: [{planner: pibt}]\n"),
             "cfg.yaml:3: unknown key 'agent' in the sweep configuration; accepted: include, "
             "name, maps, scenarios, agents, horizons, seeds, repeats, time_limit_s, threads, "
-            "isolation, memory_limit_mb, planners");
+            "isolation, memory_limit_mb, warmup, save_solutions, planners");
 }
 
 TEST(SweepConfig, UnknownKeyInPlannerEntry) {

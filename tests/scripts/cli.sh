@@ -92,6 +92,23 @@ run 1 "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_steps=2
 [[ "$(json_field success)" == "False" ]] || fail "an unsolved run reported success"
 [[ "$(json_field error)" == "step limit 2 reached" ]] || fail "unexpected error: $(json_field error)"
 
+# A failed run's --output: the partial solution marked solved=0, and stderr says so.
+run 1 "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_steps=2 --output "$tmp/partial.txt"
+[[ "$(cat "$tmp/err")" == "solve: the run ended with status failed (step limit 2 reached); wrote what the planner returned (timesteps 0..2), marked solved=0, to $tmp/partial.txt" ]] ||
+  fail "unexpected message for a failed --output: $(cat "$tmp/err")"
+grep -qx 'solved=0' "$tmp/partial.txt" || fail "a partial solution is not marked solved=0"
+grep -qx '2:(2,1),' "$tmp/partial.txt" && ! grep -q '^3:' "$tmp/partial.txt" ||
+  fail "the partial solution is not the 3 returned timesteps"
+[[ "$(json_field solution_file)" == "$tmp/partial.txt" ]] || fail "solution_file: $(json_field solution_file)"
+# A planner that returns nothing (LaCAM out of time before its first iteration): no file at all.
+run 1 "$bin" solve --map data/maps/random-64-64-10-seed1.map \
+  --scen data/scen/random-64-64-10-seed1-random-1.scen --agents 500 --planner lacam \
+  --time-limit 0.000001 --no-warmup --output "$tmp/none-written.txt"
+[[ ! -e "$tmp/none-written.txt" ]] || fail "solve wrote a file without a solution"
+[[ "$(cat "$tmp/err")" == "solve: no solution written to $tmp/none-written.txt: the run ended with status timeout (time limit reached after 0 iterations) and returned no solution" ]] ||
+  fail "unexpected message for a run without solution: $(cat "$tmp/err")"
+[[ "$(json_field solution_file)" == "None" ]] || fail "solution_file of a run without solution"
+
 # --- validate: 0 and the metrics when valid; 1 and the first violation; 2 on a bad file --------
 run 0 "$bin" validate "${corridor[@]}" --agents 1 --solution "$tmp/sol.txt"
 [[ "$(cat "$tmp/out")" == "valid: agents=1 soc=6 soc_lb=6 makespan=6 makespan_lb=6 sub_optimality=1.0000" ]] ||
@@ -115,6 +132,12 @@ expect_error "error: $tmp/outside.txt:16: cell (2,9) is outside the 7x3 map" \
   "$bin" validate "${corridor[@]}" --agents 1 --solution "$tmp/outside.txt"
 expect_error "error: $tmp/none.txt: cannot open solution file" \
   "$bin" validate "${corridor[@]}" --agents 1 --solution "$tmp/none.txt"
+# mapf-visualizer's bare solutions (no header, no solution= line) are read too.
+sed -n '/^solution=$/,$p' "$tmp/sol.txt" | tail -n +2 >"$tmp/bare.txt"
+[[ "$(head -c 2 "$tmp/bare.txt")" == "0:" ]] || fail "bare.txt does not start at timestep 0"
+run 0 "$bin" validate "${corridor[@]}" --agents 1 --solution "$tmp/bare.txt"
+[[ "$(cat "$tmp/out")" == "valid: agents=1 soc=6 soc_lb=6 makespan=6 makespan_lb=6 sub_optimality=1.0000" ]] ||
+  fail "unexpected validate output for a bare solution: $(cat "$tmp/out")"
 
 # A larger round trip on the generated data: what solve writes, validate accepts.
 gen=(--map data/maps/random-32-32-10-seed1.map --scen data/scen/random-32-32-10-seed1-random-1.scen --agents 150)

@@ -36,6 +36,9 @@ struct RunSpec {
   std::optional<double> refine_budget_s;
   std::optional<std::string> matched_run_id;  // set when refine_budget_s came from another run
   std::string budget_match;                   // the matched label ("" when none), for run_id
+  // Solve once untimed first, with a planner of its own, so the timed run finds the process as
+  // a run of this instance leaves it (faulted-in memory, started threads); see warm_up_run.
+  bool warm_up = false;
 };
 
 // A planner built from a spec: the object, and its fully resolved parameters.
@@ -55,6 +58,9 @@ std::string make_run_id(const RunSpec& spec, const Json& resolved_params);
 struct RunOutcome {
   Json record;
   Solution solution;  // empty unless solved
+  // When the run did not succeed: what the planner returned anyway (a partial solution, or one
+  // the validator rejected), else empty.
+  Solution partial;
   std::shared_ptr<const Instance> instance;
 };
 
@@ -62,6 +68,18 @@ struct RunOutcome {
 // loaded (planner exceptions, invalid solutions, timeouts) is recorded in the result instead.
 // `instance` may be given to reuse an already loaded instance.
 RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance = nullptr);
+
+// The untimed warm-up of a run: a planner of its own solves `instance` under the run's threads
+// and time limit (an anytime planner stops at its first solution), then is destroyed. Returns
+// its wall time in ms. Why: the first solve in a process pays for page faults on fresh memory,
+// TBB's worker start and lazy initialisation, which its repeats do not (docs/sweeps.md,
+// "Timing").
+double warm_up_run(const RunSpec& spec, const Instance& instance);
+
+// Makes the process keep the memory a run frees (no trimming, no per-allocation mmap), so a
+// later run reuses pages already faulted in instead of faulting fresh ones. Called by run_one;
+// idempotent.
+void keep_freed_memory();
 
 // A record for a run that could not even start (bad input), with success=false and `error`.
 Json error_record(const RunSpec& spec, const std::string& run_id, const std::string& error);

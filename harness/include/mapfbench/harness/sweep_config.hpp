@@ -72,6 +72,8 @@ struct SweepConfig {
   int threads = 1;
   std::string isolation = "none";  // none | process
   int memory_limit_mb = 0;         // process isolation only; 0 = unlimited
+  bool warmup = true;              // an untimed warm-up before a run (docs/sweeps.md, "Timing")
+  std::string save_solutions = "none";  // none | failed | true: which runs' solutions to write
   std::vector<SweepPlannerEntry> planners;
   YAML::Node merged;  // the layered top-level map (includes applied), for the snapshot
 };

@@ -3,23 +3,29 @@
 // parent writes the record itself, so one bad run never takes the sweep down.
 #pragma once
 
+#include <functional>
 #include <memory>
 
+#include "mapfbench/harness/run.hpp"
 #include "mapfbench/harness/sweep_plan.hpp"
 #include "mapfbench/instance.hpp"
 #include "mapfbench/json.hpp"
 
 namespace mapfbench {
 
+// Called with a finished run's outcome and record, in the process that ran it (the child under
+// isolation: process), before the record is returned; the sweep writes solution files here.
+using OutcomeHook = std::function<void(const RunOutcome& outcome, Json& record)>;
+
 // Runs in this process; bad input and every exception become an error record. `cache` holds
 // the last instance loaded so the runs of one unit load their instance once.
 Json run_in_process(const SweepRun& run, const SweepVariant& variant,
-                    std::shared_ptr<const Instance>& cache);
+                    std::shared_ptr<const Instance>& cache, const OutcomeHook& hook = {});
 
 // Runs in a forked child; `memory_limit_mb` > 0 caps its address space. The parent kills a child
 // that has not answered after `hard_limit_s`.
 Json run_in_child(const SweepRun& run, const SweepVariant& variant, int memory_limit_mb,
-                  double hard_limit_s);
+                  double hard_limit_s, const OutcomeHook& hook = {});
 
 // The record for a run that produced none (it did not start, crashed, or was killed).
 Json failure_record(const SweepRun& run, const SweepVariant& variant, const std::string& status,
