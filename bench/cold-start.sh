@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Cold-start parity, measured: configs/bench/cold-start.yaml (FHHF, LaCAM, PIBT, five repeats of
+# each instance) in process and with isolation: process, ROUNDS times each in alternating order,
+# one run at a time; `mapfbench solve` on each instance in fresh processes; then
+# bench/cold_start.py prints first-run / repeat and process / in-process ratios (exit 1 when one
+# is outside 1.3). WARMUP=false measures the harness without its warm-up (the cold starts).
+#   bash bench/cold-start.sh [OUT]        (default /tmp/mapfbench-cold-start; ROUNDS=3)
+# Run it on a quiet machine from a Release build: these are wall-clock times.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+bin="${MAPFBENCH_BIN:-$root/build/mapfbench}"
+out="${1:-/tmp/mapfbench-cold-start}"
+rounds="${ROUNDS:-3}"
+warmup="${WARMUP:-true}"
+py="${MAPFBENCH_PYTHON:-python3}"
+[[ -x "$bin" ]] || { echo "cold-start.sh: no $bin (build first, or set MAPFBENCH_BIN)" >&2; exit 2; }
+rm -rf "$out"
+mkdir -p "$out"
+
+# The shipped configs, with the warm-up switched as asked (a layer on top of each).
+for mode in none process; do
+  src="$root/configs/bench/cold-start.yaml"
+  [[ $mode == process ]] && src="$root/configs/bench/cold-start-process.yaml"
+  printf 'include: %s\nwarmup: %s\n' "$src" "$warmup" >"$out/$mode.yaml"
+done
+
+in_process=() process=()
+for ((r = 1; r <= rounds; ++r)); do
+  order=(none process)
+  ((r % 2 == 0)) && order=(process none)
+  for mode in "${order[@]}"; do
+    echo "cold-start.sh: round $r/$rounds, isolation $mode" >&2
+    "$bin" sweep "$out/$mode.yaml" --out "$out/round-$r/$mode" --quiet
+  done
+  in_process+=("$out/round-$r/none")
+  process+=("$out/round-$r/process")
+done
+
+# `solve` in a fresh process, three times per instance and planner (seed 0), as a user would.
+nowarm=()
+[[ "$warmup" == false ]] && nowarm=(--no-warmup)
+"$py" - "$out/round-1/none/results.jsonl" >"$out/solve-commands" <<'EOF'
+import json, shlex, sys
+seen = set()
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    key = (r["label"], r["map"], r["scen"], r["agents"])
+    if r["seed"] != 0 or key in seen:
+        continue
+    seen.add(key)
+    sets = " ".join(f"--set {shlex.quote(k + '=' + json.dumps(v) if not isinstance(v, str) else k + '=' + v)}"
+                    for k, v in r["params"].items())
+    print(f"--map {shlex.quote(r['map'])} --scen {shlex.quote(r['scen'])} --agents {r['agents']} "
+          f"--planner {r['planner']} --label {r['label']} --threads {r['threads']} "
+          f"--time-limit {r['time_limit_s']} {sets}")
+EOF
+mkdir -p "$out/solve"
+: >"$out/solve/solve.jsonl"
+echo "cold-start.sh: mapfbench solve, 3 fresh processes per instance" >&2
+while read -r line; do
+  for _ in 1 2 3; do
+    eval "\"$bin\" solve $line ${nowarm[*]:-}" | tail -n 1 >>"$out/solve/solve.jsonl"
+  done
+done <"$out/solve-commands"
+
+"$py" "$root/bench/cold_start.py" --in-process "${in_process[@]}" --process "${process[@]}" \
+  --solve "$out/solve"
