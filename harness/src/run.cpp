@@ -141,14 +141,20 @@ struct TimedSolve {
   PlanResult result;
   double total_ms = 0;
   long page_faults = 0;  // minor faults of the process during solve()
+  long preemptions = 0;  // involuntary context switches of the process during solve()
   std::string error;     // set when the planner threw
 };
 
-long minor_faults() {
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  return ru.ru_minflt;
-}
+// The process's counters (all threads) that explain a slow run the planner is not to blame
+// for: faults on fresh memory, and being preempted by other processes on a busy machine.
+struct ProcessCounters {
+  long minor_faults = 0, involuntary_switches = 0;
+  static ProcessCounters now() {
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    return {ru.ru_minflt, ru.ru_nivcsw};
+  }
+};
 
 // Solves with the harness's threads and clock: the observer starts here, with the instance
 // already in memory, and a matched refinement budget starts at the first action.
@@ -167,14 +173,16 @@ TimedSolve solve_timed(const RunSpec& spec, Planner& planner, const Instance& in
       budget.impose_deadline(std::max(Clock::now(), until));
     };
   }
-  const long faults = minor_faults();
+  const ProcessCounters before = ProcessCounters::now();
   try {
     arena.execute([&] { s.result = planner.solve(instance, budget, obs); });
   } catch (const std::exception& e) {
     s.error = std::string("planner threw: ") + e.what();
   }
   s.total_ms = obs.elapsed_ms();
-  s.page_faults = minor_faults() - faults;
+  const ProcessCounters after = ProcessCounters::now();
+  s.page_faults = after.minor_faults - before.minor_faults;
+  s.preemptions = after.involuntary_switches - before.involuntary_switches;
   // The callback refers to this frame's budget.
   obs.on_first_action = nullptr;
   return s;
@@ -189,6 +197,7 @@ void record_times(Json& r, const RunSpec& spec, const TimedSolve& s, const Obser
   for (const auto& i : obs.improvements()) imp.push_back({i.ms, i.soc});
   r["stats"]["improvements"] = imp;
   r["stats"]["page_faults"] = s.page_faults;
+  r["stats"]["preemptions"] = s.preemptions;
   if (!obs.step_ms().empty()) {
     const auto st = summarize_steps(obs.step_ms());
     r["step_ms_p50"] = st.p50;

@@ -77,6 +77,7 @@ TEST(SweepRun, EveryRunRecordedWithTheDocumentedKeys) {
     EXPECT_EQ(got, keys);
     EXPECT_TRUE(r["stats"]["improvements"].is_array());
     EXPECT_TRUE(r["stats"]["page_faults"].is_number_integer());
+    EXPECT_GE(r["stats"]["preemptions"].get<int64_t>(), 0);
   }
   EXPECT_TRUE(fs::exists(out + "/config.resolved.yaml"));
   EXPECT_TRUE(fs::exists(out + "/plan.jsonl"));
