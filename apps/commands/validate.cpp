@@ -36,7 +36,8 @@ const bool kRegistered = register_command(
       sub.add_option("--agents,-N", o->agents, "number of agents (the first N of the scenario)")
           ->required()
           ->transform(within<int>(at_least(1)));
-      sub.add_option("--solution,-s", o->solution, "solution in LaCAM format (solve --output)")
+      sub.add_option("--solution,-s", o->solution,
+                     "solution in LaCAM format (solve --output), or bare 't:(x,y),...' lines")
           ->required();
       sub.add_flag("--json", o->json, "print the verdict as one JSON object");
       return [o]() {

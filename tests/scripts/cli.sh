@@ -199,6 +199,16 @@ run 0 "$bin" validate "${gen[@]}" --solution "$tmp/gen.txt"
 [[ "$(cat "$tmp/out")" == "valid: agents=150 soc=$soc "* ]] || fail "validate disagrees with solve: $(cat "$tmp/out")"
 [[ ! -s "$tmp/err" ]] || fail "validate warned: $(cat "$tmp/err")"
 
+# --- sweep: the summary names a shard only when one was asked for ------------------------------
+printf 'maps: [%s]\nscenarios: {files: %s}\nagents: [1]\nseeds: [0, 1]\nplanners: [{planner: pibt}]\n' \
+  "$PWD/tests/data/corridor.map" "$PWD/tests/data/corridor.scen" >"$tmp/summary.yaml"
+run 0 "$bin" sweep "$tmp/summary.yaml" --out "$tmp/summary" --quiet
+[[ "$(tail -n 1 "$tmp/err")" == "sweep: 2 runs: 0 already recorded, 2 ran, 0 not solved/valid, "*" s; results in $tmp/summary/results.jsonl" ]] ||
+  fail "unsharded summary: $(tail -n 1 "$tmp/err")"
+run 0 "$bin" sweep "$tmp/summary.yaml" --out "$tmp/summary-shard" --quiet --shard 1/2
+[[ "$(tail -n 1 "$tmp/err")" == "sweep: 1 runs in shard 1/2: 0 already recorded, 1 ran, "* ]] ||
+  fail "sharded summary: $(tail -n 1 "$tmp/err")"
+
 # --- --help on every subcommand ------------------------------------------------------------------
 # Every top-level subcommand (read from --help, so later ones are covered too) and the nested ones.
 run 0 "$bin" --help
