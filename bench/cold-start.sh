@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Cold-start parity, measured: configs/bench/cold-start.yaml (FHHF, LaCAM, PIBT, five repeats of
-# each instance) in process and with isolation: process, ROUNDS times each in alternating order,
-# one run at a time; `mapfbench solve` on each instance in fresh processes; then
+# Cold-start parity, measured: configs/bench/cold-start.yaml (FHHF, LaCAM, PIBT, five copies of
+# each run) in process and with isolation: process, ROUNDS times each in alternating order, one
+# run at a time; `mapfbench solve` on each instance in fresh processes; then
 # bench/cold_start.py prints first-run / repeat and process / in-process ratios (exit 1 when one
 # is outside 1.3). WARMUP=false measures the harness without its warm-up (the cold starts).
 #   bash bench/cold-start.sh [OUT]        (default /tmp/mapfbench-cold-start; ROUNDS=3)
-# Run it on a quiet machine from a Release build: these are wall-clock times.
+# Run it from a Release build on a quiet machine: these are wall-clock times of ms-long runs,
+# and a run that loses one scheduler tick to another process takes 4 ms longer (the records
+# count such preemptions). On a shared machine, give the measurement its own scheduling group
+# with priority (as root):
+#   setsid bash -c 'echo -15 >/proc/self/autogroup; exec nice -n -15 bash bench/cold-start.sh'
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -37,7 +41,7 @@ for ((r = 1; r <= rounds; ++r)); do
   process+=("$out/round-$r/process")
 done
 
-# `solve` in a fresh process, three times per instance and planner (seed 0), as a user would.
+# `solve` in a fresh process, three times per instance and planner, as a user would.
 nowarm=()
 [[ "$warmup" == false ]] && nowarm=(--no-warmup)
 "$py" - "$out/round-1/none/results.jsonl" >"$out/solve-commands" <<'EOF'
@@ -45,14 +49,14 @@ import json, shlex, sys
 seen = set()
 for line in open(sys.argv[1]):
     r = json.loads(line)
-    key = (r["label"], r["map"], r["scen"], r["agents"])
+    key = (r["planner"], r["map"], r["scen"], r["agents"])
     if r["seed"] != 0 or key in seen:
         continue
     seen.add(key)
     sets = " ".join(f"--set {shlex.quote(k + '=' + json.dumps(v) if not isinstance(v, str) else k + '=' + v)}"
                     for k, v in r["params"].items())
     print(f"--map {shlex.quote(r['map'])} --scen {shlex.quote(r['scen'])} --agents {r['agents']} "
-          f"--planner {r['planner']} --label {r['label']} --threads {r['threads']} "
+          f"--planner {r['planner']} --threads {r['threads']} "
           f"--time-limit {r['time_limit_s']} {sets}")
 EOF
 mkdir -p "$out/solve"

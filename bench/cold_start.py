@@ -1,13 +1,20 @@
 #!/usr/bin/env python3
-"""Cold-start parity of sweep timings: is the first run of an instance timed like its repeats,
-and do in-process and process-isolated sweeps time the same work alike?
+"""Cold-start parity of sweep timings, from sweeps of configs/bench/cold-start*.yaml run with
+--jobs 1 (bench/cold-start.sh runs them):
 
-    bench/cold_start.py DIR [DIR2]
+1. the first run of each instance against the median of its other repeats (tnbe_ms, total_ms),
+   per mode and round, then the median over rounds. Repeats are records that differ only in
+   label and time limit (the config's copies);
+2. isolation: process against in-process: median over every run of each mode;
+3. with --solve DIR: `mapfbench solve` in a fresh process (DIR/solve.jsonl, one record per line)
+   against the in-process median.
 
-DIR (and DIR2) are sweep output folders of configs/bench/cold-start*.yaml run with --jobs 1, so
-results.jsonl is in execution order. For every (label, map, scenario, agents) the script prints
-first / median(other repeats) of tnbe_ms and total_ms; with DIR2 also median(DIR2) / median(DIR)
-per group. It exits 1 when a ratio is outside [1/BAR, BAR] (BAR = 1.3, or --bar)."""
+--unpreempted leaves out runs that other processes preempted (stats.preemptions > 0): on a busy
+machine a run that loses one scheduler tick takes 4 ms longer, which is not a cold start.
+
+    bench/cold_start.py --in-process R1/none R2/none --process R1/process R2/process [--bar 1.3]
+
+Exits 1 when a ratio of 1. or 2. is outside [1/BAR, BAR]. Uses the standard library only."""
 
 import argparse
 import json
@@ -18,74 +25,128 @@ from pathlib import Path
 METRICS = ("tnbe_ms", "total_ms")
 
 
-def read_groups(folder):
-    """Records of one sweep, grouped by instance and label, in execution order."""
-    groups = {}
-    with open(Path(folder) / "results.jsonl", encoding="utf-8") as f:
+def group_key(r):
+    # The copies of one run share everything but their label and time limit.
+    return (r["planner"], r["map_name"], Path(r["scen"]).name, r["agents"], r["seed"],
+            json.dumps(r["params"], sort_keys=True), r["threads"])
+
+
+UNPREEMPTED = False  # --unpreempted: leave out runs that other processes preempted
+DROPPED = [0, 0]  # runs left out by --unpreempted, runs read
+
+
+def read_records(path):
+    out = []
+    with open(path, encoding="utf-8") as f:
         for line in f:
-            if not line.strip():
-                continue
-            r = json.loads(line)
-            if not (r.get("success") and r.get("valid")):
-                print(f"{folder}: run {r['run_id']} failed ({r.get('error')}); skipped", file=sys.stderr)
-                continue
-            key = (r["label"], r["map_name"], Path(r["scen"]).name, r["agents"])
-            groups.setdefault(key, []).append(r)
-    return groups
-
-
-def first_ratios(groups):
-    """(key, metric) -> first run / median of the later repeats."""
-    out = {}
-    for key, runs in groups.items():
-        if len(runs) < 2:
-            continue
-        for m in METRICS:
-            rest = [r[m] for r in runs[1:]]
-            out[key, m] = runs[0][m] / statistics.median(rest)
+            if line.strip():
+                r = json.loads(line)
+                if not (r.get("success") and r.get("valid")):
+                    print(f"{path}: run {r['run_id']} failed ({r.get('error')}); left out", file=sys.stderr)
+                    continue
+                DROPPED[1] += 1
+                if UNPREEMPTED and r["stats"].get("preemptions", 0) > 0:
+                    DROPPED[0] += 1
+                    continue
+                out.append(r)
     return out
 
 
-def medians(groups):
-    return {(key, m): statistics.median(r[m] for r in runs) for key, runs in groups.items() for m in METRICS}
+def groups_of(folder):
+    """Records of one sweep by instance and label, in execution order."""
+    groups = {}
+    for r in read_records(Path(folder) / "results.jsonl"):
+        groups.setdefault(group_key(r), []).append(r)
+    return groups
+
+
+def first_ratios(folders):
+    """key -> metric -> median over folders of first / median(later repeats)."""
+    per = {}
+    for folder in folders:
+        for key, runs in groups_of(folder).items():
+            if len(runs) < 2:
+                continue
+            for m in METRICS:
+                per.setdefault(key, {}).setdefault(m, []).append(
+                    runs[0][m] / statistics.median(r[m] for r in runs[1:]))
+    return {k: {m: statistics.median(v) for m, v in ms.items()} for k, ms in per.items()}
+
+
+def pooled_medians(folders):
+    """key -> metric -> median over every run of every folder."""
+    pool = {}
+    for folder in folders:
+        for key, runs in groups_of(folder).items():
+            for m in METRICS:
+                pool.setdefault(key, {}).setdefault(m, []).extend(r[m] for r in runs)
+    return {k: {m: statistics.median(v) for m, v in ms.items()} for k, ms in pool.items()}
+
+
+def row(key):
+    planner, map_name, _scen, agents = key[:4]
+    return f"{planner:<8} {map_name:<24} {agents:>4}"
+
+
+def spread(x):
+    return max(x, 1 / x)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("dirs", nargs="+", help="one or two sweep output folders")
+    ap.add_argument("--in-process", nargs="+", required=True, metavar="DIR", help="sweep folders, isolation: none")
+    ap.add_argument("--process", nargs="*", default=[], metavar="DIR", help="sweep folders, isolation: process")
+    ap.add_argument("--solve", metavar="DIR", help="folder with solve.jsonl (records of `mapfbench solve`)")
     ap.add_argument("--bar", type=float, default=1.3, help="largest acceptable ratio (default 1.3)")
+    ap.add_argument("--unpreempted", action="store_true",
+                    help="use only runs with stats.preemptions == 0 (a busy machine's scheduler ticks "
+                         "are not cold starts)")
     args = ap.parse_args()
-    if len(args.dirs) > 2:
-        ap.error("give one or two folders")
-    all_groups = [read_groups(d) for d in args.dirs]
+    global UNPREEMPTED
+    UNPREEMPTED = args.unpreempted
     worst = 1.0
-    header = f"{'label':<10} {'map':<24} {'N':>4}  " + "  ".join(f"{m + ' 1st/med':>16}" for m in METRICS)
-    for folder, groups in zip(args.dirs, all_groups):
-        print(f"\n{folder}: first run / median of its repeats")
-        print(header + "  " + "  ".join(f"{m + ' med':>12}" for m in METRICS))
-        ratios, med = first_ratios(groups), medians(groups)
-        for key in groups:
-            if (key, METRICS[0]) not in ratios:
+    head = f"{'planner':<8} {'map':<24} {'N':>4}"
+
+    for name, folders in (("in-process", args.in_process), ("isolation: process", args.process)):
+        if not folders:
+            continue
+        ratios, med = first_ratios(folders), pooled_medians(folders)
+        print(f"\n{name}: first run / median of its repeats (median of {len(folders)} sweeps)")
+        print(f"{head}  {'tnbe 1st/med':>12}  {'total 1st/med':>13}  {'tnbe ms':>9}  {'total ms':>9}")
+        for key, r in ratios.items():
+            print(f"{row(key)}  {r['tnbe_ms']:>12.2f}  {r['total_ms']:>13.2f}  "
+                  f"{med[key]['tnbe_ms']:>9.3f}  {med[key]['total_ms']:>9.3f}")
+            worst = max([worst] + [spread(v) for v in r.values()])
+
+    if args.process:
+        a, b = pooled_medians(args.in_process), pooled_medians(args.process)
+        print("\nisolation: process / in-process (medians over every run)")
+        print(f"{head}  {'tnbe ratio':>10}  {'total ratio':>11}")
+        for key in a:
+            if key not in b:
                 continue
-            label, map_name, _scen, agents = key
-            cells = "  ".join(f"{ratios[key, m]:>16.2f}" for m in METRICS)
-            meds = "  ".join(f"{med[key, m]:>12.3f}" for m in METRICS)
-            print(f"{label:<10} {map_name:<24} {agents:>4}  {cells}  {meds}")
-            worst = max([worst] + [max(ratios[key, m], 1 / ratios[key, m]) for m in METRICS])
-    if len(all_groups) == 2:
-        a, b = (medians(g) for g in all_groups)
-        print(f"\nmedian({args.dirs[1]}) / median({args.dirs[0]})")
-        print(f"{'label':<10} {'map':<24} {'N':>4}  " + "  ".join(f"{m + ' ratio':>16}" for m in METRICS))
-        for key in all_groups[0]:
-            if (key, METRICS[0]) not in b:
-                continue
-            label, map_name, _scen, agents = key
-            rs = [b[key, m] / a[key, m] for m in METRICS]
-            print(f"{label:<10} {map_name:<24} {agents:>4}  " + "  ".join(f"{r:>16.2f}" for r in rs))
-            worst = max([worst] + [max(r, 1 / r) for r in rs])
-    verdict = "within" if worst <= args.bar else "OUTSIDE"
-    print(f"\nworst ratio {worst:.2f}: {verdict} the bar of {args.bar}")
-    return 0 if worst <= args.bar else 1
+            rs = [b[key][m] / a[key][m] for m in METRICS]
+            print(f"{row(key)}  {rs[0]:>10.2f}  {rs[1]:>11.2f}")
+            worst = max([worst] + [spread(v) for v in rs])
+
+    if args.solve:
+        a = pooled_medians(args.in_process)
+        solve = {}
+        for r in read_records(Path(args.solve) / "solve.jsonl"):
+            for m in METRICS:
+                solve.setdefault(group_key(r), {}).setdefault(m, []).append(r[m])
+        print("\n`mapfbench solve` in a fresh process / in-process sweep (medians; for information)")
+        print(f"{head}  {'tnbe ratio':>10}  {'total ratio':>11}")
+        for key, ms in solve.items():
+            if key in a:
+                rs = [statistics.median(ms[m]) / a[key][m] for m in METRICS]
+                print(f"{row(key)}  {rs[0]:>10.2f}  {rs[1]:>11.2f}")
+
+    if UNPREEMPTED:
+        print(f"\n--unpreempted: left out {DROPPED[0]} of {DROPPED[1]} run records (read once per table)")
+    ok = worst <= args.bar
+    print(f"\nworst ratio {worst:.2f}: {'within' if ok else 'OUTSIDE'} the bar of {args.bar}")
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":

@@ -126,21 +126,23 @@ struct SweepWork {
   std::exception_ptr fatal;
 };
 
-// What one worker carries from run to run: the last instance it loaded, and the (instance,
-// planner variant) pairs it has warmed up on.
+// What one worker carries from run to run: the last instance it loaded, and the instances and
+// planner configurations it has warmed up on.
 struct WorkerState {
   std::shared_ptr<const Instance> cache;
   std::set<std::string> warmed;
 };
 
 // Whether the run starts with an untimed warm-up. A forked child is a fresh process, so always;
-// in this process, once per instance and planner variant: its repeats (seeds) then find the
-// process as the warm-up left it, and so does the first timed run.
+// in this process, once per instance and planner configuration (planner, resolved parameters,
+// threads): its repeats (seeds, or copies under other labels) then find the process as the
+// warm-up left it, and so does the first timed run.
 bool needs_warm_up(const SweepWork& w, const SweepRun& run, WorkerState& state) {
   if (!w.cfg.warmup) return false;
   if (w.cfg.isolation == "process") return true;
-  const std::string key = fmt::format("{}\n{}\n{}\n{}\n{}", run.spec.map_path, run.spec.scen_path,
-                                      run.spec.agents, run.variant, run.spec.threads);
+  const std::string key =
+      fmt::format("{}\n{}\n{}\n{}\n{}\n{}", run.spec.map_path, run.spec.scen_path, run.spec.agents,
+                  run.spec.planner, w.plan.variants[run.variant].resolved.dump(), run.spec.threads);
   return state.warmed.insert(key).second;
 }
 

@@ -1,6 +1,6 @@
 // Solutions from sweeps (save_solutions: true | failed | none, in this process and in forked
-// children, rewritten on resume) and the warm-up rule (once per instance and planner variant in
-// this process, before every run in a child).
+// children, rewritten on resume) and the warm-up rule (once per instance and planner configuration
+// in this process, before every run in a child).
 #include "mapfbench/harness/sweep_solutions.hpp"
 
 #include <gmock/gmock.h>
@@ -154,6 +154,31 @@ TEST(SweepWarmUp, InProcessOncePerInstanceAndVariant) {
         r["scen"].get<std::string>() + r["agents"].dump() + r["label"].get<std::string>();
     // Seed 0 comes first: the instance's first run with this variant warms up, seed 1 does not.
     EXPECT_EQ(warm.is_number(), seen[key]++ == 0) << r.dump();
+  }
+}
+
+TEST(SweepWarmUp, CopiesOfARunUnderOtherLabelsShareOneWarmUp) {
+  // Two labels that resolve to the same planner configuration (they differ only in their time
+  // limit) are one configuration to warm up: only the first label's first run warms up, so the
+  // second label's first run is timed like a repeat, not like a fresh start.
+  const SweepConfig cfg = parse_cfg(tiny_header() +
+                                    "agents: [4]\n"
+                                    "seeds: [0, 1]\n"
+                                    "planners:\n"
+                                    "  - {planner: pibt, label: a, time_limit_s: 10}\n"
+                                    "  - {planner: pibt, label: b, time_limit_s: 11}\n"
+                                    "  - {planner: pibt, label: c, params: {max_steps: 1}}\n");
+  const std::string out = fresh_dir("warm-copies");
+  run_quiet(cfg, expand_sweep(cfg, out), out);
+  std::map<std::string, std::map<std::string, int>> warmed;  // scenario -> label -> warm-ups
+  for (const auto& [r, warm] : warm_ups(out))
+    warmed[r["scen"].get<std::string>()][r["label"].get<std::string>()] += warm.is_number();
+  ASSERT_GE(warmed.size(), 2u);
+  for (auto& [scen, labels] : warmed) {
+    SCOPED_TRACE(scen);
+    EXPECT_EQ(labels["a"], 1);  // a runs first
+    EXPECT_EQ(labels["b"], 0);
+    EXPECT_EQ(labels["c"], 1);  // other parameters: a configuration of its own
   }
 }
 
