@@ -3,7 +3,9 @@
 # each run) in process and with isolation: process, ROUNDS times each in alternating order, one
 # run at a time; `mapfbench solve` on each instance in fresh processes; then
 # bench/cold_start.py prints first-run / repeat and process / in-process ratios (exit 1 when one
-# is outside 1.3). WARMUP=false measures the harness without its warm-up (the cold starts).
+# is outside 1.3). WARMUP=false measures the harness without its warm-up (the cold starts);
+# THREADS=1 runs FHHF and LaCAM single-threaded too (on a machine with few cores and other
+# load, a 2-thread run's time depends on when its second thread gets a core).
 #   bash bench/cold-start.sh [OUT]        (default /tmp/mapfbench-cold-start; ROUNDS=3)
 # Run it from a Release build on a quiet machine: these are wall-clock times of ms-long runs,
 # and a run that loses one scheduler tick to another process takes 4 ms longer (the records
@@ -17,6 +19,7 @@ bin="${MAPFBENCH_BIN:-$root/build/mapfbench}"
 out="${1:-/tmp/mapfbench-cold-start}"
 rounds="${ROUNDS:-3}"
 warmup="${WARMUP:-true}"
+threads="${THREADS:-}"
 py="${MAPFBENCH_PYTHON:-python3}"
 [[ -x "$bin" ]] || { echo "cold-start.sh: no $bin (build first, or set MAPFBENCH_BIN)" >&2; exit 2; }
 rm -rf "$out"
@@ -27,6 +30,7 @@ for mode in none process; do
   src="$root/configs/bench/cold-start.yaml"
   [[ $mode == process ]] && src="$root/configs/bench/cold-start-process.yaml"
   printf 'include: %s\nwarmup: %s\n' "$src" "$warmup" >"$out/$mode.yaml"
+  if [[ -n "$threads" ]]; then printf 'threads: %s\n' "$threads" >>"$out/$mode.yaml"; fi
 done
 
 in_process=() process=()

@@ -3,7 +3,8 @@
 --jobs 1 (bench/cold-start.sh runs them):
 
 1. the first run of each instance against the median of its other repeats (tnbe_ms, total_ms),
-   per mode and round, then the median over rounds. Repeats are records that differ only in
+   per mode and round, then the median over rounds; with the minor page faults of the first run
+   and of the repeats (medians; stats.page_faults), which do not depend on the machine's load. Repeats are records that differ only in
    label and time limit (the config's copies);
 2. isolation: process against in-process: median over every run of each mode;
 3. with --solve DIR: `mapfbench solve` in a fresh process (DIR/solve.jsonl, one record per line)
@@ -73,6 +74,17 @@ def first_ratios(folders):
     return {k: {m: statistics.median(v) for m, v in ms.items()} for k, ms in per.items()}
 
 
+def first_faults(folders):
+    """key -> (median over folders of the first run's page faults, median of the repeats')."""
+    first, rest = {}, {}
+    for folder in folders:
+        for key, runs in groups_of(folder).items():
+            faults = [r["stats"].get("page_faults", 0) for r in runs]
+            first.setdefault(key, []).append(faults[0])
+            rest.setdefault(key, []).extend(faults[1:])
+    return {k: (statistics.median(first[k]), statistics.median(rest[k] or [0])) for k in first}
+
+
 def pooled_medians(folders):
     """key -> metric -> median over every run of every folder."""
     pool = {}
@@ -110,12 +122,13 @@ def main():
     for name, folders in (("in-process", args.in_process), ("isolation: process", args.process)):
         if not folders:
             continue
-        ratios, med = first_ratios(folders), pooled_medians(folders)
+        ratios, med, faults = first_ratios(folders), pooled_medians(folders), first_faults(folders)
         print(f"\n{name}: first run / median of its repeats (median of {len(folders)} sweeps)")
-        print(f"{head}  {'tnbe 1st/med':>12}  {'total 1st/med':>13}  {'tnbe ms':>9}  {'total ms':>9}")
+        print(f"{head}  {'tnbe 1st/med':>12}  {'total 1st/med':>13}  {'tnbe ms':>9}  {'total ms':>9}  {'faults 1st':>10}  {'rep':>5}")
         for key, r in ratios.items():
             print(f"{row(key)}  {r['tnbe_ms']:>12.2f}  {r['total_ms']:>13.2f}  "
-                  f"{med[key]['tnbe_ms']:>9.3f}  {med[key]['total_ms']:>9.3f}")
+                  f"{med[key]['tnbe_ms']:>9.3f}  {med[key]['total_ms']:>9.3f}  "
+                  f"{faults[key][0]:>10.0f}  {faults[key][1]:>5.0f}")
             worst = max([worst] + [spread(v) for v in r.values()])
 
     if args.process:

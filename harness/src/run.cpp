@@ -4,15 +4,19 @@
 #include <fmt/format.h>
 #include <malloc.h>
 #include <sys/resource.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <thread>
 
 #include "fnv1a.hpp"
 #include "mapfbench/distance_table.hpp"
@@ -156,6 +160,28 @@ struct ProcessCounters {
   }
 };
 
+// Brings every thread of the arena into it once, before the clock starts. A TBB worker that has
+// slept since the last run joins a parallel loop only once the kernel schedules it; on a busy
+// machine that can take longer than a short run's first step, which the calling thread then
+// does alone (measured: FHHF's first step on 200 agents with 2 threads took the 1-thread time in
+// most in-process runs, and the 2-thread time in forked children, whose workers the warm-up
+// just started). Each task waits until all have arrived (or 50 ms have passed: fewer workers
+// than asked for), so each is held by a different thread.
+void gather_workers(tbb::task_arena& arena, int threads) {
+  if (threads <= 1) return;
+  std::atomic<int> arrived{0};
+  const auto give_up = Clock::now() + std::chrono::milliseconds(50);
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, threads, 1),
+        [&](const tbb::blocked_range<int>&) {
+          arrived.fetch_add(1);
+          while (arrived.load() < threads && Clock::now() < give_up) std::this_thread::yield();
+        },
+        tbb::simple_partitioner());
+  });
+}
+
 // Solves with the harness's threads and clock: the observer starts here, with the instance
 // already in memory, and a matched refinement budget starts at the first action.
 TimedSolve solve_timed(const RunSpec& spec, Planner& planner, const Instance& instance,
@@ -165,6 +191,7 @@ TimedSolve solve_timed(const RunSpec& spec, Planner& planner, const Instance& in
   tbb::task_arena arena(std::max(1, spec.threads));
   Budget budget = Budget::seconds(spec.time_limit_s);
   if (spec.step_time_limit_ms) budget.with_step_time_limit(*spec.step_time_limit_ms);
+  gather_workers(arena, spec.threads);
   obs.restart();
   if (spec.refine_budget_s) {
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
