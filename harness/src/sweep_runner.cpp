@@ -121,6 +121,8 @@ struct SweepWork {
   SweepProgress& progress;
   const Todo& todo;
   std::string out_dir;
+  std::function<void(const Json&, size_t, size_t)> on_record;
+  size_t to_run = 0;
   std::atomic<size_t> next{0}, ran{0}, failed{0};
   std::mutex fatal_mutex;
   std::exception_ptr fatal;
@@ -207,11 +209,12 @@ void run_unit(SweepWork& w, size_t unit, WorkerState& state) {
     const auto start = std::chrono::steady_clock::now();
     const Json record = record_of(w, planned, state);
     w.store.append(record);
-    ++w.ran;
+    const size_t done = ++w.ran;
     if (!ok(record)) ++w.failed;
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (w.todo.position[i] != Todo::kNone) w.progress.done(w.todo.position[i], !ok(record), s);
+    if (w.on_record) w.on_record(record, done, w.to_run);
   }
 }
 
@@ -264,6 +267,8 @@ SweepSummary run_sweep(const SweepConfig& cfg, const SweepPlan& plan, const Swee
   const int jobs = std::max(1, std::min<int>(o.jobs, int(units.size())));
   SweepProgress progress(todo.keys, sum.skipped, o.progress, jobs);
   SweepWork w(cfg, plan, units, store, progress, todo, o.out_dir);
+  w.on_record = o.on_record;
+  w.to_run = sum.planned - sum.skipped;
   run_workers(w, jobs);
   progress.finish();
   if (w.fatal) std::rethrow_exception(w.fatal);

@@ -142,7 +142,7 @@ grep -q '^6:(6,1),$' "$tmp/sol.txt" || fail "unexpected final step in the soluti
 
 run 1 "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_steps=2
 [[ "$(json_field success)" == "False" ]] || fail "an unsolved run reported success"
-[[ "$(json_field error)" == "step limit 2 reached" ]] || fail "unexpected error: $(json_field error)"
+[[ "$(json_field error)" == "step limit 2 reached before all agents arrived" ]] || fail "unexpected error: $(json_field error)"
 
 # A failed run's --output: the partial solution marked solved=0, and stderr says so.
 run 1 "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_steps=2 --output "$tmp/partial.txt"
