@@ -50,7 +50,7 @@ class SolveResult:
 
 
 def solve(map, scen=None, agents=None, planner=None, params=None, *, seed=0, threads=1,
-          time_limit=60.0, step_time_limit=None, label=None):
+          time_limit=60.0, step_time_limit=None, label=None, warmup=True):
     """Runs `planner` on the first `agents` agents of `scen` on `map`, as `mapfbench solve` does:
     the harness times it, validates the solution independently and builds the result record.
 
@@ -61,6 +61,7 @@ def solve(map, scen=None, agents=None, planner=None, params=None, *, seed=0, thr
                  "enlarge", "max_rounds": 5}}
     seed, threads, time_limit (seconds), step_time_limit (ms, online planners), label -- as
                  the CLI's --seed, --threads, --time-limit, --step-time-limit, --label
+    warmup    -- solve once untimed first, as the CLI does (False: --no-warmup, a cold start)
 
     Returns a SolveResult (unpacks as `record, solution`). Bad input (files, planner names,
     parameters) raises mapfbench.Error with the CLI's message; a planner that fails, times out
@@ -83,7 +84,7 @@ def solve(map, scen=None, agents=None, planner=None, params=None, *, seed=0, thr
         instance.num_agents if instance else int(agents), str(planner), params, int(seed),
         int(threads), float(time_limit),
         None if step_time_limit is None else float(step_time_limit),
-        "" if label is None else str(label), instance))
+        "" if label is None else str(label), instance, bool(warmup)))
 
 
 def find_violation(instance, solution):

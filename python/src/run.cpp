@@ -34,7 +34,7 @@ void check_option(const char* name, T value, const ParamRange<T>& range) {
 py::tuple solve(py::handle map, py::handle scen, int agents, const std::string& planner,
                 py::handle params, uint64_t seed, int threads, double time_limit,
                 std::optional<double> step_time_limit, const std::string& label,
-                std::optional<InstanceView> instance) {
+                std::optional<InstanceView> instance, bool warm_up) {
   check_option<int>("agents", agents, at_least(1));
   check_option<int>("threads", threads, at_least(1));
   check_option<double>("time_limit", time_limit, greater_than(0.0));
@@ -47,6 +47,7 @@ py::tuple solve(py::handle map, py::handle scen, int agents, const std::string& 
   spec.threads = threads;
   spec.time_limit_s = time_limit;
   spec.step_time_limit_ms = step_time_limit;
+  spec.warm_up = warm_up;  // as `mapfbench solve` (and --no-warmup), so the times compare
   std::shared_ptr<const Instance> inst;
   if (instance) {
     inst = instance->instance;
@@ -178,7 +179,8 @@ py::dict run_sweep_py(SweepHandle& h, py::handle out_dir, int jobs, bool resume,
 void bind_run(py::module_& m) {
   m.def("_solve", &solve, py::arg("map"), py::arg("scen"), py::arg("agents"), py::arg("planner"),
         py::arg("params"), py::arg("seed"), py::arg("threads"), py::arg("time_limit"),
-        py::arg("step_time_limit"), py::arg("label"), py::arg("instance"));
+        py::arg("step_time_limit"), py::arg("label"), py::arg("instance"),
+        py::arg("warmup") = true);
   m.def("_catalog", [] { return to_python(component_catalog()); });
   m.def(
       "git_revision", [] { return std::string(git_revision()); },

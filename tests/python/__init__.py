@@ -48,7 +48,7 @@ def read_lacam(path):
 
 
 # What differs between two runs of the same configuration: the clock, and the build/machine.
-VOLATILE = ("tnbe_ms", "total_ms", "step_ms_p50", "step_ms_p99", "step_ms_max", "git_rev",
+VOLATILE = ("tnbe_ms", "total_ms", "warmup_ms", "step_ms_p50", "step_ms_p99", "step_ms_max", "git_rev",
             "host")
 
 

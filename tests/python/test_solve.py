@@ -26,6 +26,9 @@ def cli_solve(map_path, scen, agents, planner, sets=(), seed=0, threads=1, time_
         assert r.returncode in (0, 1), r.stderr
         record = json.loads(r.stdout.splitlines()[-1])
         solution = read_lacam(out) if record["success"] else None
+    # --output names the file in the record; solve() writes none (it returns the solution).
+    assert record["solution_file"] in (out, None), record["solution_file"]
+    record["solution_file"] = None
     return record, solution
 
 

@@ -146,7 +146,7 @@ run 1 "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_steps=2
 
 # A failed run's --output: the partial solution marked solved=0, and stderr says so.
 run 1 "$bin" solve "${corridor[@]}" --agents 1 --planner pibt --set max_steps=2 --output "$tmp/partial.txt"
-[[ "$(cat "$tmp/err")" == "solve: the run ended with status failed (step limit 2 reached); wrote what the planner returned (timesteps 0..2), marked solved=0, to $tmp/partial.txt" ]] ||
+[[ "$(cat "$tmp/err")" == "solve: the run ended with status failed (step limit 2 reached before all agents arrived); wrote what the planner returned (timesteps 0..2), marked solved=0, to $tmp/partial.txt" ]] ||
   fail "unexpected message for a failed --output: $(cat "$tmp/err")"
 grep -qx 'solved=0' "$tmp/partial.txt" || fail "a partial solution is not marked solved=0"
 grep -qx '2:(2,1),' "$tmp/partial.txt" && ! grep -q '^3:' "$tmp/partial.txt" ||

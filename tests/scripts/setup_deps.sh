@@ -71,6 +71,6 @@ FAKE_UID=0 bash scripts/setup-deps.sh --with-browser >/dev/null
   fail "--with-browser: $(cat "$log")"
 : >"$log"
 out="$(bash scripts/setup-deps.sh)"
-[[ "$out" == "setup-deps: all 13 packages present" && ! -s "$log" ]] ||
+[[ "$out" == "setup-deps: all 21 packages present" && ! -s "$log" ]] ||
   fail "chromium is not needed without --with-browser: $out $(cat "$log")"
 echo "setup_deps: ok"
