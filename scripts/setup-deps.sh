@@ -5,6 +5,7 @@
 #   scripts/setup-deps.sh                 install what is missing
 #   scripts/setup-deps.sh --check         only report; exit 1 if something is missing
 #   scripts/setup-deps.sh --with-browser  also chromium, for the replay page's browser test
+#   scripts/setup-deps.sh --fuzz          also clang and its libFuzzer runtime (tests/fuzz/)
 set -euo pipefail
 
 packages=(build-essential cmake libfmt-dev libcli11-dev libyaml-cpp-dev libtbb-dev
@@ -19,6 +20,7 @@ for arg in "$@"; do
   case "$arg" in
     --check) check_only=1 ;;
     --with-browser) packages+=(chromium) ;;
+    --fuzz) packages+=(clang libclang-rt-dev) ;;
     -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "setup-deps: unknown option '$arg' (see --help)" >&2; exit 2 ;;
   esac

@@ -192,7 +192,7 @@ Json record_of(const SweepWork& w, const SweepRun& planned, WorkerState& state) 
   Json record;
   if (w.cfg.isolation == "process") {
     // The child's warm-up counts against the hard deadline too.
-    const double hard = run.spec.time_limit_s * (run.spec.warm_up ? 3.0 : 1.5) + 30.0;
+    const double hard = run.spec.time_limit_s * (run.spec.warm_up ? 3.0 : 1.5) + w.cfg.kill_grace_s;
     record = run_in_child(run, variant, w.cfg.memory_limit_mb, hard, hook);
   } else {
     record = run_in_process(run, variant, state.cache, hook);
@@ -255,6 +255,12 @@ SweepSummary run_sweep(const SweepConfig& cfg, const SweepPlan& plan, const Swee
   const auto units = shard_units(plan, o.shard_index, o.shard_count);
   if (o.jobs < 1) throw Error("--jobs must be at least 1");
 
+  // Before anything is written: two sweeps on one folder would interleave their records.
+  const SweepLock lock(o.out_dir);
+  if (!lock.taken_over_from().empty())
+    std::fprintf(stderr,
+                 "sweep: %s was left by a sweep that is no longer running (%s); taking it over\n",
+                 lock.path().c_str(), lock.taken_over_from().c_str());
   materialize_sweep_assets(cfg, o.out_dir);
   SweepStore store(o.out_dir, o.resume);
   if (store.repaired_bytes() > 0)

@@ -73,4 +73,12 @@ FAKE_UID=0 bash scripts/setup-deps.sh --with-browser >/dev/null
 out="$(bash scripts/setup-deps.sh)"
 [[ "$out" == "setup-deps: all 21 packages present" && ! -s "$log" ]] ||
   fail "chromium is not needed without --with-browser: $out $(cat "$log")"
+# --fuzz adds clang and the libFuzzer runtime to the list.
+printf 'libclang-rt-dev\n' >"$tmp/missing"
+: >"$log"
+out="$(bash scripts/setup-deps.sh)"
+[[ "$out" == "setup-deps: all 21 packages present" && ! -s "$log" ]] || fail "without --fuzz: $out"
+FAKE_UID=0 bash scripts/setup-deps.sh --fuzz >/dev/null
+[[ "$(cat "$log")" == $'apt-get update\napt-get install -y --no-install-recommends libclang-rt-dev' ]] ||
+  fail "--fuzz install: $(cat "$log")"
 echo "setup_deps: ok"
