@@ -52,25 +52,15 @@ TEST(SweepRun, EveryRunRecordedWithTheDocumentedKeys) {
   EXPECT_EQ(s.ran, 16u);
   expect_one_record_per_run(plan, out);
   // Every documented key, in the documented order (docs/result-schema.md), and no other.
-  const std::vector<std::string> keys = {"run_id",       "planner",
-                                         "label",        "components",
-                                         "params",       "map",
-                                         "map_name",     "scen",
-                                         "agents",       "seed",
-                                         "horizon",      "threads",
-                                         "time_limit_s", "step_time_limit_ms",
-                                         "budget_ms",    "matched_run_id",
-                                         "success",      "valid",
-                                         "status",       "error",
-                                         "tnbe_ms",      "total_ms",
-                                         "warmup_ms",    "soc",
-                                         "soc_lb",       "makespan",
-                                         "makespan_lb",  "steps",
-                                         "step_ms_p50",  "step_ms_p99",
-                                         "step_ms_max",  "step_overruns",
-                                         "stats",        "solution_file",
-                                         "git_rev",      "host",
-                                         "build_type"};
+  const std::vector<std::string> keys = {
+      "run_id",      "planner",        "label",         "components",   "params",
+      "map",         "map_name",       "scen",          "agents",       "seed",
+      "horizon",     "threads",        "threads_used",  "time_limit_s", "step_time_limit_ms",
+      "budget_ms",   "matched_run_id", "success",       "valid",        "status",
+      "error",       "tnbe_ms",        "total_ms",      "warmup_ms",    "soc",
+      "soc_lb",      "makespan",       "makespan_lb",   "steps",        "step_ms_p50",
+      "step_ms_p99", "step_ms_max",    "step_overruns", "stats",        "solution_file",
+      "git_rev",     "host",           "build_type"};
   for (const auto& r : results_of(out)) {
     std::vector<std::string> got;
     for (auto it = r.begin(); it != r.end(); ++it) got.push_back(it.key());
