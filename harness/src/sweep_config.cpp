@@ -689,6 +689,27 @@ void parse_memory_limit(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
         number(*v.where, v.node, "memory_limit_mb", in_range(0, kMaxMemoryLimitMb));
 }
 
+void parse_warmup(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (!v) return;
+  if (!v.node.IsScalar()) type_fail(*v.where, v.node, "warmup", "true or false");
+  try {
+    cfg.warmup = v.node.as<bool>();
+  } catch (const YAML::Exception&) {
+    type_fail(*v.where, v.node, "warmup", "true or false");
+  }
+}
+
+void parse_save_solutions(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
+  if (!v) return;
+  const std::string s = as_string(*v.where, v.node, "save_solutions");
+  if (s == "true" || s == "failed" || s == "none")
+    cfg.save_solutions = s;
+  else if (s == "false")
+    cfg.save_solutions = "none";
+  else
+    type_fail(*v.where, v.node, "save_solutions", "true, failed or none");
+}
+
 void parse_horizons(const TopValue& v, const TopLevel&, SweepConfig& cfg) {
   if (v) cfg.horizons = int_values(*v.where, v.node, "horizons", cfg.max_runs);
 }
@@ -800,6 +821,8 @@ constexpr TopKey kTopKeys[] = {
     {"memory_limit_mb", Pass::kSettings, parse_memory_limit},
     {"kill_grace_s", Pass::kSettings, parse_kill_grace},
     {"max_runs", Pass::kSettings, parse_max_runs},
+    {"warmup", Pass::kSettings, parse_warmup},
+    {"save_solutions", Pass::kSettings, parse_save_solutions},
     {"planners", Pass::kPlanners, parse_planners},
 };
 

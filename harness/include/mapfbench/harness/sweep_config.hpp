@@ -80,6 +80,8 @@ struct SweepConfig {
   double kill_grace_s = 30.0;
   // The most runs the expansion may have (checked before it is materialised).
   uint64_t max_runs = kDefaultMaxRuns;
+  bool warmup = true;  // an untimed warm-up before a run (docs/sweeps.md, "Timing")
+  std::string save_solutions = "none";  // none | failed | true: which runs' solutions to write
   std::vector<SweepPlannerEntry> planners;
   YAML::Node merged;  // the layered top-level map (includes applied), for the snapshot
 };
