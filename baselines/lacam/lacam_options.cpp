@@ -11,8 +11,9 @@ LacamOptions LacamOptions::read(Params& p) {
                           "g-values, rewiring and pruning until the budget ends (eventually "
                           "optimal); false stops at the first solution");
   o.swap = p.get<bool>("swap", d.swap,
-                       "Engineering LaCAM*: the swap operation in PIBT, so two agents meeting "
-                       "head-on in a corridor pass each other at the next branching cell");
+                       "the swap operation in PIBT (LaCAM2 and LaCAM3 always run with it), so two "
+                       "agents meeting head-on in a corridor pass each other at the next "
+                       "branching cell");
   o.scatter =
       p.get<bool>("scatter", d.scatter,
                   "Engineering LaCAM*: before the search, collision-averse spatial paths "
@@ -54,6 +55,12 @@ LacamOptions LacamOptions::read(Params& p) {
                  "LaCAM* search iterations between two refinement rounds (the search and the "
                  "refiners alternate deterministically)",
                  at_least(1));
+  o.priority_divisor =
+      p.get<int>("priority_divisor", d.priority_divisor,
+                 "the initial PIBT priority of an agent is its start distance divided by this; "
+                 "0 divides by the number of agents (LaCAM2), LaCAM3 divides by 10000. Only the "
+                 "order matters, and it differs only where distances exceed the divisor",
+                 at_least(0));
   return o;
 }
 

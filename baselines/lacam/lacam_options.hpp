@@ -11,7 +11,7 @@ namespace mapfbench::baselines {
 
 struct LacamOptions {
   bool anytime = false;     // LaCAM*: keep refining after the first solution until the budget ends
-  bool swap = false;        // PIBT with the swap operation
+  bool swap = true;         // PIBT with the swap operation (LaCAM2 and LaCAM3 always have it)
   bool scatter = false;     // space-utilisation paths steer PIBT (LaCAM3's "scatter")
   int scatter_margin = 10;  // how much longer than shortest a scatter path may be
   int pibt_runs = 1;        // PIBT runs per expansion, keep the best (Monte-Carlo generation)
@@ -21,6 +21,7 @@ struct LacamOptions {
   int refiners = 4;                   // independent refiners per round, run in parallel
   int refine_max_subset = 30;         // the largest subset a refiner re-plans at once
   int search_iters_per_refine = 100;  // search iterations between refinement rounds
+  int priority_divisor = 0;  // initial priority = start distance / this (0: / N, as LaCAM2)
 
   // Reads every option from `p` (ranges checked), with the initialisers above as the defaults
   // unless the registered name gives its own.

@@ -1,6 +1,7 @@
-// The `lacam` and `lacam_star` planners: one LacamSearch under two names (vanilla LaCAM, AAAI-23,
-// stopping at the first solution; engineered anytime LaCAM*, IJCAI-23/AAMAS-24, whose defaults are
-// the ones Kei18/lacam3 runs with: its main.cpp and its published experiment configurations).
+// The `lacam` and `lacam_star` planners: one LacamSearch under two names (LaCAM, AAAI-23, stopping
+// at the first solution, with the defaults Kei18/lacam2 runs with; engineered anytime LaCAM*,
+// IJCAI-23/AAMAS-24, whose defaults are the ones Kei18/lacam3 runs with: its main.cpp and its
+// published experiment configurations).
 #include "baselines/lacam/lacam_search.hpp"
 #include "mapfbench/registry.hpp"
 
@@ -30,11 +31,13 @@ class LacamPlanner final : public Planner {
 }  // namespace
 
 MAPFBENCH_REGISTER(Planner, LacamPlanner, "lacam",
-                   "LaCAM (Okumura, AAAI-23): first solution, engineering options off")
+                   "LaCAM (Okumura, AAAI-23) as Kei18/lacam2 runs by default: first solution, "
+                   "PIBT with swap, other engineering options off")
 MAPFBENCH_REGISTER(Planner, LacamPlanner, "lacam_star",
                    "LaCAM* (Okumura, IJCAI-23) anytime, with the Engineering LaCAM* options "
                    "(AAMAS-24) on",
-                   {"anytime", "true"}, {"swap", "true"}, {"scatter", "true"}, {"pibt_runs", "10"},
-                   {"random_insert_prob", "0.01"}, {"refine", "true"})
+                   {"anytime", "true"}, {"scatter", "true"}, {"pibt_runs", "10"},
+                   {"random_insert_prob", "0.01"}, {"refine", "true"},
+                   {"priority_divisor", "10000"})
 
 }  // namespace mapfbench::baselines

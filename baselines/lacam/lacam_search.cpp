@@ -47,6 +47,10 @@ int LacamSearch::find(const Config& c, uint64_t hash) const {
 }
 
 int64_t LacamSearch::edge_cost(const Config& a, const Config& b) const {
+  return opt_.anytime ? sum_of_loss(a, b) : 1;
+}
+
+int64_t LacamSearch::sum_of_loss(const Config& a, const Config& b) const {
   int64_t cost = 0;
   for (int i = 0; i < n_; ++i) {
     const int32_t g = instance_->goals[size_t(i)];
@@ -56,6 +60,7 @@ int64_t LacamSearch::edge_cost(const Config& a, const Config& b) const {
 }
 
 int64_t LacamSearch::heuristic(const Config& c) {
+  if (!opt_.anytime) return 0;  // only the anytime search prunes by f
   int64_t h = 0;
   for (int i = 0; i < n_; ++i) h += dist_.get(i, c[size_t(i)]);
   return h;
@@ -69,13 +74,14 @@ int LacamSearch::create(Config&& c, int parent) {
   h.config = std::move(c);
   h.parent = parent;
   h.h = heuristic(h.config);
-  // PIBT's priority rule, each node one step on from its parent. The initial tie-breakers are
-  // the start distances scaled below 1 (as in the published LaCAM), so farther agents go first.
+  // PIBT's priority rule, each node one step on from its parent. The initial priorities are the
+  // start distances divided as in the published planners (LaCAM2 by N, LaCAM3 by 10000), so
+  // farther agents go first.
   if (parent == -1) {
-    const float scale = 1.0f / float(instance_->grid->num_passable() + 1);
+    const float divisor = float(opt_.priority_divisor > 0 ? opt_.priority_divisor : n_);
     h.priority.resize(n_);
     for (int i = 0; i < n_; ++i)
-      h.priority.set(i, float(dist_.get(i, h.config[size_t(i)])) * scale);
+      h.priority.set(i, float(dist_.get(i, h.config[size_t(i)])) / divisor);
   } else {
     h.priority = nodes_[size_t(parent)].priority;
     for (int i = 0; i < n_; ++i) h.priority.advance(i, dist_.get(i, h.config[size_t(i)]) == 0);
@@ -87,10 +93,9 @@ int LacamSearch::create(Config&& c, int parent) {
   if (parent != -1) {
     HNode& p = nodes_[size_t(parent)];
     h.g = p.g + edge_cost(p.config, h.config);
-    if (opt_.anytime) {
-      p.neighbors.push_back(id);
-      h.neighbors.push_back(parent);
-    }
+    // Known successors, for rewiring: LaCAM2 keeps parent -> child edges, LaCAM* both ways.
+    p.neighbors.push_back(id);
+    if (opt_.anytime) h.neighbors.push_back(parent);
   }
   h.f = h.g + h.h;
   auto [it, fresh] = explored_.emplace(h.hash, id);
@@ -148,7 +153,7 @@ bool LacamSearch::generate(int hid, int l, Config& out) {
       score[size_t(k)] = 0;
       return;
     }
-    int64_t sc = edge_cost(h.config, to);
+    int64_t sc = sum_of_loss(h.config, to);
     for (int i = 0; i < n_; ++i) sc += dist_.get(i, to[size_t(i)]);
     score[size_t(k)] = sc;
   };
@@ -330,10 +335,10 @@ PlanResult LacamSearch::run(const Budget& budget, Observer& obs) {
     const uint64_t hash = hash_config(next);
     const int known = find(next, hash);
     if (known != -1) {
-      if (opt_.anytime) {
-        rewrite(hid, known);
-        check_goal_improved(obs);
-      }
+      // Also before the first solution and without `anytime` (as LaCAM2 always does): the
+      // solution is traced back along the cheapest parents known, here the fewest steps.
+      rewrite(hid, known);
+      if (opt_.anytime) check_goal_improved(obs);
       open_.push_front(rng.unit() < opt_.restart_prob ? init_ : known);
     } else {
       open_.push_front(create(Config(next), hid));

@@ -58,7 +58,10 @@ class LacamSearch {
 
   int find(const Config& c, uint64_t hash) const;
   int create(Config&& c, int parent);
+  // The search graph's edge cost: LaCAM*'s sum of loss when anytime; otherwise 1, LaCAM2's
+  // default objective (none), under which g is a depth and h is 0.
   int64_t edge_cost(const Config& a, const Config& b) const;
+  int64_t sum_of_loss(const Config& a, const Config& b) const;
   int64_t heuristic(const Config& c);
   // Pops the next low-level node of `h`, appending its children; -1 when exhausted.
   int next_lnode(int h);

@@ -19,16 +19,16 @@ Json resolved_defaults(const std::string& planner) {
 
 TEST(LacamDefaults, LacamIsVanillaLacam2) {
   EXPECT_EQ(resolved_defaults("lacam").dump(),
-            R"({"anytime":false,"swap":false,"scatter":false,"scatter_margin":10,"pibt_runs":1,)"
+            R"({"anytime":false,"swap":true,"scatter":false,"scatter_margin":10,"pibt_runs":1,)"
             R"("restart_prob":0.001,"random_insert_prob":0.0,"refine":false,"refiners":4,)"
-            R"("refine_max_subset":30,"search_iters_per_refine":100})");
+            R"("refine_max_subset":30,"search_iters_per_refine":100,"priority_divisor":0})");
 }
 
 TEST(LacamDefaults, LacamStarIsLacam3AsPublished) {
   EXPECT_EQ(resolved_defaults("lacam_star").dump(),
             R"({"anytime":true,"swap":true,"scatter":true,"scatter_margin":10,"pibt_runs":10,)"
             R"("restart_prob":0.001,"random_insert_prob":0.01,"refine":true,"refiners":4,)"
-            R"("refine_max_subset":30,"search_iters_per_refine":100})");
+            R"("refine_max_subset":30,"search_iters_per_refine":100,"priority_divisor":10000})");
 }
 
 // `mapfbench list` shows each name's own defaults.

@@ -1,9 +1,11 @@
 // LaCAM and LaCAM*: solutions validated, LaCAM* reaching the brute-forced optimal SOC,
 // LaCAM solving a PIBT livelock, completeness on an infeasible instance, determinism for a
-// seed at 1 and 2 threads, a short budget honoured, every engineering option on and off.
+// seed at 1 and 2 threads, a short budget honoured, every engineering option on and off, the
+// default swap passing head-on meetings in one-wide aisles.
 #include <gtest/gtest.h>
 
 #include "mapfbench/error.hpp"
+#include "mapfbench/harness/run.hpp"
 #include "mapfbench/metrics.hpp"
 #include "tests/baselines/brute_force.hpp"
 #include "tests/baselines/planner_harness.hpp"
@@ -160,6 +162,45 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"random_insert_prob", "0"}, std::pair{"random_insert_prob", "0.2"},
                       std::pair{"restart_prob", "0"}, std::pair{"refine", "true"},
                       std::pair{"refine", "false"}));
+
+// Shelves with one-wide aisles (warehouse-10-20-10-2-1 in miniature): head-on meetings in the
+// aisles are everywhere. LaCAM2 passes them with PIBT's swap operation, so `lacam` (swap on by
+// default) finds a solution within a node cap that the search without swap does not reach.
+Instance aisles_instance(int agents, uint64_t seed) {
+  std::vector<std::string> rows;
+  for (int y = 0; y < 13; ++y) {
+    std::string r(31, '.');
+    if (y % 3 != 0)
+      for (int x = 0; x < 31; ++x)
+        if (x % 6 != 0) r[size_t(x)] = '@';
+    rows.push_back(r);
+  }
+  return random_instance(grid_from_rows(rows), agents, seed);
+}
+
+TEST(Lacam, DefaultSwapPassesHeadOnInOneWideAisles) {
+  for (uint64_t seed : {2, 3, 4}) {
+    Instance inst = aisles_instance(40, seed);
+    const Budget cap = Budget::seconds(60).with_max_nodes(20000);
+    auto with_swap = run_planner("lacam", inst, cap, {}, seed);
+    ASSERT_EQ(with_swap.result.status, Status::solved) << seed << ": " << with_swap.result.message;
+    EXPECT_EQ(violation(inst, with_swap.result.solution), "");
+    auto without = run_planner("lacam", inst, cap, {{"swap", "false"}}, seed);
+    EXPECT_NE(without.result.status, Status::solved) << seed;  // the node cap ends it first
+  }
+}
+
+TEST(Lacam, SolvesTheOneWideWarehouseLacam2Solves) {
+  // warehouse-10-20-10-2-1 at 10 % of its free cells: upstream LaCAM2 solves it in a fraction of
+  // a second; without the swap operation our search ran out of a 120 s budget.
+  const std::string dir = bench_dir();
+  if (dir.empty()) GTEST_SKIP() << "no ../shared/mapf-bench (set MAPF_BENCH_DIR) to run this";
+  Instance inst = Instance::load(dir + "/maps/warehouse-10-20-10-2-1.map",
+                                 dir + "/scen/warehouse-10-20-10-2-1-random-1.scen", 569);
+  auto out = run_planner("lacam", inst, Budget::seconds(60));
+  ASSERT_EQ(out.result.status, Status::solved) << out.result.message;
+  EXPECT_EQ(violation(inst, out.result.solution), "");
+}
 
 TEST(Lacam, RejectsInvalidOptions) {
   Instance inst = medium_instance(5, 1);
