@@ -48,7 +48,17 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
           "treat a group plan with no progress over the horizon as failed (congestion)")),
       protect_goals_(params.get<bool>(
           "protect_goals", true,
-          "commit agents resting on their goals in stage 2 (released only by congestion)")) {
+          "commit agents resting on their goals in stage 2 (released only by congestion)")),
+      fallback_swap_(params.get<bool>(
+          "fallback_swap", true,
+          "the swap operation in the one-step PIBT fallback: without it two agents meeting "
+          "head-on in a one-wide corridor push each other back and forth forever")),
+      fallback_hold_(params.get<int>(
+          "fallback_hold", -1,
+          "steps the one-step PIBT fallback keeps control once it had to step in (-1: the "
+          "horizon H); alternating its steps with the stages' plans can undo what it started, "
+          "e.g. two agents swapping order in a one-wide corridor",
+          at_least(-1))) {
   individual_ = make_component<IndividualPlanner>(params, ctx, "balanced_greedy",
                                                   "stage 1: individual H-step planner");
   replanner_ = make_component<IndividualPlanner>(
@@ -77,10 +87,12 @@ void FhhfPlanner::reset(const Instance& instance) {
   current_ = instance.starts;
   next_.assign(size_t(n), 0);
   t_ = 0;
+  hold_ = 0;
   // Nothing map-sized per agent here: the oracle searches only when queried (inside the
   // TNBE clock, in parallel, during the first individual planning).
   dist_.emplace(*grid_, goals_);
   kernel_.emplace(*grid_);
+  if (fallback_swap_) kernel_->set_swap(goals_);
   checker_.emplace(*grid_);
   priorities_.reset(n, seed_);
   paths_.resize(n, horizon_);
@@ -129,6 +141,7 @@ const Config& FhhfPlanner::step(const Budget& /*budget*/) {
   std::array<double, kNumStages> ms{};
   auto t0 = Clock::now();
   priorities_.advance(current_, goals_);
+  if (hold_ > 0) return hold_fallback(t0, ms);
   const StageContext ctx = context();
   plan_individually(ctx);  // ①
   ms[kIndividual] = ms_since(t0);
@@ -267,9 +280,25 @@ bool FhhfPlanner::relieve_congestion(const StageContext& ctx) {
 
 // ⑥ Merge and execute the first step only.
 void FhhfPlanner::execute_first_step(bool fallback) {
-  if (fallback || !merge_first_step()) fallback_step();
+  if (fallback || !merge_first_step()) {
+    ++totals_.fallbacks;
+    fallback_step();
+    hold_ = fallback_hold_ < 0 ? horizon_ : fallback_hold_;
+  }
   current_.swap(next_);
   ++t_;
+}
+
+// A step while the fallback holds control: stages ① to ⑤ skipped, the fallback's step executed.
+const Config& FhhfPlanner::hold_fallback(Clock::time_point t0, std::array<double, kNumStages>& ms) {
+  --hold_;
+  ++totals_.held_steps;
+  fallback_step();
+  current_.swap(next_);
+  ++t_;
+  ms[kMerge] = ms_since(t0);
+  record_stage_times(ms);
+  return current_;
 }
 
 void FhhfPlanner::record_stage_times(const std::array<double, kNumStages>& ms) {
@@ -333,7 +362,6 @@ bool FhhfPlanner::merge_first_step() {
 
 void FhhfPlanner::fallback_step() {
   // One-step PIBT over all agents without constraints always yields a valid step.
-  ++totals_.fallbacks;
   priorities_.sort(order_);
   std::fill(next_.begin(), next_.end(), kernels::PibtKernel::kUndecided);
   auto d = [&](int i, int32_t c) { return dist_->get(i, c); };
@@ -362,6 +390,7 @@ Json FhhfPlanner::stats() const {
   j["congestion_rounds"] = totals_.congestion_rounds;
   j["commit_conflicts"] = totals_.commit_conflicts;
   j["fallbacks"] = totals_.fallbacks;
+  j["fallback_held_steps"] = totals_.held_steps;
   j["stage_ms_mean"] = stage_mean;
   j["stage_ms_max"] = stage_max;
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;

@@ -50,6 +50,7 @@ class FhhfPlanner final : public OnlinePlanner {
   void resolve_groups(const StageContext& ctx);           // ④
   bool relieve_congestion(const StageContext& ctx);       // ⑤; false: gave up
   void execute_first_step(bool fallback);                 // ⑥
+  const Config& hold_fallback(Clock::time_point t0, std::array<double, kNumStages>& ms);
   void record_stage_times(const std::array<double, kNumStages>& ms);
 
   void commit(int agent);
@@ -68,6 +69,8 @@ class FhhfPlanner final : public OnlinePlanner {
   int replan_rounds_;
   bool stall_is_failure_;
   bool protect_goals_;
+  bool fallback_swap_;
+  int fallback_hold_;
   std::unique_ptr<IndividualPlanner> individual_;
   std::unique_ptr<IndividualPlanner> replanner_;  // stage-2 replanning around committed agents
   std::unique_ptr<ConflictDetector> detector_;
@@ -81,6 +84,7 @@ class FhhfPlanner final : public OnlinePlanner {
   Config current_;
   Config next_;
   int t_ = 0;
+  int hold_ = 0;  // steps the fallback keeps control for
   std::optional<DistanceOracle> dist_;
   std::optional<kernels::PibtKernel> kernel_;  // the fallback's
   std::optional<TransitionChecker> checker_;
@@ -111,7 +115,8 @@ class FhhfPlanner final : public OnlinePlanner {
     int64_t congestion_events = 0;  // failed groups handed to the congestion module
     int64_t congestion_rounds = 0;
     int64_t commit_conflicts = 0;  // solved groups that clashed with an earlier group
-    int64_t fallbacks = 0;         // steps taken by the one-step PIBT fallback
+    int64_t fallbacks = 0;         // steps the stages gave up, taken by the PIBT fallback
+    int64_t held_steps = 0;        // steps after those that it kept control (fallback_hold)
     std::array<double, kNumStages> stage_ms{};
     std::array<double, kNumStages> stage_ms_max{};
   } totals_;

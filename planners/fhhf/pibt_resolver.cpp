@@ -28,7 +28,12 @@ class PibtResolver final : public ConflictResolver {
         lookahead_(params.get<int>(
             "lookahead", 8,
             "extra rollout steps beyond H used only to score the attempts (sees past dead ends)",
-            at_least(0))) {}
+            at_least(0))),
+        swap_(params.get<bool>(
+            "swap", false,
+            "the swap operation in the group's PIBT, so members meeting head-on in a one-wide "
+            "corridor pass each other at the next branching cell (fewer fallbacks there; off "
+            "in the paper's configuration)")) {}
 
   bool resolve(const StageContext& ctx, std::span<const int> group,
                const kernels::HorizonReservationTable& committed, PathTable& paths) override {
@@ -70,6 +75,7 @@ class PibtResolver final : public ConflictResolver {
     std::optional<kernels::PibtKernel> kernel;
     std::vector<int32_t> plan, best;  // member-major, H + 1 cells each
     Config from, to;
+    Config goals;                  // by member index, for the swap operation
     kernels::PibtPriorities prio;  // by member index
     std::vector<int> order;
   };
@@ -87,9 +93,11 @@ class PibtResolver final : public ConflictResolver {
     s.to.resize(size_t(m));
     s.prio.resize(m);
     s.order.resize(size_t(m));
+    s.goals.resize(size_t(m));
     for (int i = 0; i < m; ++i) {
       const int a = group[size_t(i)];
       s.from[size_t(i)] = ctx.current[size_t(a)];
+      s.goals[size_t(i)] = ctx.goals[size_t(a)];
       const double p = ctx.priority[size_t(a)];
       s.prio.set(i, attempt == 0 ? p
                     : attempt == 1
@@ -97,6 +105,11 @@ class PibtResolver final : public ConflictResolver {
                         : hash_to_unit(counter_hash(ctx.seed, uint64_t(a), uint64_t(ctx.t),
                                                     RngPurpose::priority, uint64_t(attempt))));
       s.plan[size_t(i) * width] = s.from[size_t(i)];
+    }
+    if (swap_) {
+      s.kernel->set_swap(s.goals);
+    } else {
+      s.kernel->set_swap({});
     }
     auto dist = [&](int i, int32_t c) { return ctx.dist->get(group[size_t(i)], c); };
     for (int k = 0; k < steps; ++k) {
@@ -119,6 +132,7 @@ class PibtResolver final : public ConflictResolver {
 
   int attempts_;
   int lookahead_;
+  bool swap_;
   tbb::enumerable_thread_specific<Scratch> scratch_;
 };
 

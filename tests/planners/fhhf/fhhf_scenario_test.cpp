@@ -2,6 +2,7 @@
 // only the congestion module unblocks, an agent that must step off its goal.
 #include <gtest/gtest.h>
 
+#include "tests/baselines/planner_harness.hpp"
 #include "tests/planners/fhhf/fhhf_test_support.hpp"
 
 namespace mapfbench::fhhf {
@@ -66,17 +67,59 @@ TEST(FhhfScenario, CorridorDeadlockIsResolvedByTheCongestionModule) {
   // Every congestion event either ends in an enlarged group that progresses or in a fallback.
   EXPECT_LE(stats["fallbacks"].get<int>(), stats["congestion_events"].get<int>());
 
-  // Without the module every such step goes to the one-step PIBT fallback, which keeps
-  // pushing the same way (PIBT is not complete on dead ends): the run cannot finish, and says
-  // so instead of returning anything invalid.
-  const auto none =
-      run_fhhf(inst, {{"horizon", "5"}, {"congestion", "none"}, {"max_steps", "500"}});
+  // Without the module every such step goes to the one-step PIBT fallback. Plain PIBT keeps
+  // pushing the same way (it is not complete on dead ends, and FHHF's plans in between undo
+  // what it started): with neither the swap operation nor the fallback keeping control, the
+  // run cannot finish, and says so instead of returning anything invalid.
+  const auto none = run_fhhf(inst, {{"horizon", "5"},
+                                    {"congestion", "none"},
+                                    {"fallback_swap", "false"},
+                                    {"fallback_hold", "0"},
+                                    {"max_steps", "500"}});
   EXPECT_EQ(none.result.status, Status::failed) << none.result.message;
   EXPECT_EQ(none.result.stats["congestion_rounds"].get<int>(), 0);
   EXPECT_GT(none.result.stats["fallbacks"].get<int>(), 0) << none.result.stats.dump();
   TransitionChecker checker(*grid);
   for (size_t t = 0; t + 1 < none.result.solution.size(); ++t)
     ASSERT_FALSE(checker.check(none.result.solution[t], none.result.solution[t + 1], int(t)));
+
+  // The default fallback (PIBT with swap, keeping control for H steps) passes the corridor
+  // even without the congestion module.
+  const auto fallback_only =
+      run_fhhf(inst, {{"horizon", "5"}, {"congestion", "none"}, {"max_steps", "500"}});
+  ASSERT_EQ(fallback_only.result.status, Status::solved) << fallback_only.result.message;
+  EXPECT_FALSE(fallback_only.violation) << fallback_only.violation->message;
+  EXPECT_GT(fallback_only.result.stats["fallback_held_steps"].get<int>(), 0);
+}
+
+TEST(FhhfScenario, OneWideAislesDoNotLivelock) {
+  // Shelves with one-wide aisles (warehouse-10-20-10-2-1 in miniature). Two agents that must
+  // change order in an aisle can only do so at a junction; plain PIBT pushes them back and forth,
+  // and FHHF's plans between fallback steps undo the fallback's progress. The fallback with
+  // swap, keeping control for H steps, passes every such meeting.
+  std::vector<std::string> rows;
+  for (int y = 0; y < 13; ++y) {
+    std::string r(31, '.');
+    if (y % 3 != 0)
+      for (int x = 0; x < 31; ++x)
+        if (x % 6 != 0) r[size_t(x)] = '@';
+    rows.push_back(r);
+  }
+  int old_failed = 0;
+  for (uint64_t seed : {1, 2, 3, 4}) {
+    const Instance inst = mapfbench::testing::random_instance(grid_from_rows(rows), 40, seed);
+    const auto out = run_fhhf(inst, {{"max_steps", "2000"}});
+    ASSERT_EQ(out.result.status, Status::solved) << seed << ": " << out.result.message;
+    EXPECT_FALSE(out.violation) << out.violation->message;
+    const auto swapping = run_fhhf(inst, {{"max_steps", "2000"}, {"resolver.swap", "true"}});
+    ASSERT_EQ(swapping.result.status, Status::solved) << seed << ": " << swapping.result.message;
+    EXPECT_FALSE(swapping.violation) << swapping.violation->message;
+    // The fallback as it was (no swap, one step at a time) livelocks on every one of them.
+    const auto old =
+        run_fhhf(inst, {{"max_steps", "1000"}, {"fallback_swap", "false"}, {"fallback_hold", "0"}});
+    old_failed += old.result.status == Status::failed;
+  }
+  EXPECT_EQ(old_failed, 4);
 }
 
 }  // namespace
