@@ -58,7 +58,13 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
           "steps the one-step PIBT fallback keeps control once it had to step in (-1: the "
           "horizon H); alternating its steps with the stages' plans can undo what it started, "
           "e.g. two agents swapping order in a one-wide corridor",
-          at_least(-1))) {
+          at_least(-1))),
+      dense_agents_(params.get<int>(
+          "dense_agents", 1500,
+          "when more agents than this still conflict after stage 1, grouping would give one "
+          "giant group: the step is then one PIBT step over them with the committed agents' "
+          "first steps fixed (0: never). Above the paper's densities",
+          at_least(0))) {
   individual_ = make_component<IndividualPlanner>(params, ctx, "balanced_greedy",
                                                   "stage 1: individual H-step planner");
   replanner_ = make_component<IndividualPlanner>(
@@ -141,12 +147,13 @@ const Config& FhhfPlanner::step(const Budget& /*budget*/) {
   std::array<double, kNumStages> ms{};
   auto t0 = Clock::now();
   priorities_.advance(current_, goals_);
-  if (hold_ > 0) return hold_fallback(t0, ms);
+  if (hold_ > 0) return finish_step(t0, ms, /*dense=*/false);
   const StageContext ctx = context();
   plan_individually(ctx);  // ①
   ms[kIndividual] = ms_since(t0);
   commit_conflict_free(ctx);  // ②
   ms[kDetect] = ms_since(t0);
+  if (dense_) return finish_step(t0, ms, /*dense=*/true);
   group_conflicting(ctx);  // ③
   ms[kGroup] = ms_since(t0);
   resolve_groups(ctx);  // ④
@@ -188,8 +195,9 @@ void FhhfPlanner::commit_conflict_free(const StageContext& ctx) {
       remaining_.push_back(a);
   }
   totals_.finalized_stage1 += n - int64_t(remaining_.size());
+  dense_ = dense_agents_ > 0 && int(remaining_.size()) > dense_agents_;
   pairs_ = conflicts_.pairs;
-  for (int round = 0; round < replan_rounds_ && !remaining_.empty(); ++round)
+  for (int round = 0; round < replan_rounds_ && !remaining_.empty() && !dense_; ++round)
     replan_around_committed(ctx);
   totals_.finalized_stage2 += n - int64_t(remaining_.size());
 }
@@ -289,16 +297,43 @@ void FhhfPlanner::execute_first_step(bool fallback) {
   ++t_;
 }
 
-// A step while the fallback holds control: stages ① to ⑤ skipped, the fallback's step executed.
-const Config& FhhfPlanner::hold_fallback(Clock::time_point t0, std::array<double, kNumStages>& ms) {
-  --hold_;
-  ++totals_.held_steps;
-  fallback_step();
+// A step that skips stages ③ to ⑤: while the fallback holds control (its step, stages ① and ②
+// skipped too), or when the conflicts percolated (`dense`: one PIBT step over the conflicting
+// agents around the committed ones' first steps, which costs about one PIBT step over
+// everyone instead of replanning one giant group).
+const Config& FhhfPlanner::finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms,
+                                       bool dense) {
+  if (dense) {
+    ++totals_.dense_steps;
+    if (!pibt_around_committed()) {  // a committed step left someone no cell: plain PIBT
+      ++totals_.dense_unconstrained;
+      fallback_step();
+    }
+  } else {
+    --hold_;
+    ++totals_.held_steps;
+    fallback_step();
+  }
   current_.swap(next_);
   ++t_;
   ms[kMerge] = ms_since(t0);
   record_stage_times(ms);
   return current_;
+}
+
+bool FhhfPlanner::pibt_around_committed() {
+  const int n = int(current_.size());
+  // Agents resting on their goals stay free: fixed, they would block a corridor forever (the
+  // congestion module that releases them is skipped on these steps); PIBT pushes them if needed.
+  for (int a = 0; a < n; ++a) {
+    const bool fixed = committed_[size_t(a)] && current_[size_t(a)] != goals_[size_t(a)];
+    next_[size_t(a)] = fixed ? paths_.row(a)[1] : kernels::PibtKernel::kUndecided;
+  }
+  if (!kernel_->constraints_consistent(current_, next_)) return false;
+  priorities_.sort(order_);
+  auto d = [&](int i, int32_t c) { return dist_->get(i, c); };
+  if (!kernel_->step(current_, next_, order_, d, seed_, t_)) return false;
+  return !checker_->check(current_, next_, t_).has_value();
 }
 
 void FhhfPlanner::record_stage_times(const std::array<double, kNumStages>& ms) {
@@ -391,6 +426,8 @@ Json FhhfPlanner::stats() const {
   j["commit_conflicts"] = totals_.commit_conflicts;
   j["fallbacks"] = totals_.fallbacks;
   j["fallback_held_steps"] = totals_.held_steps;
+  j["dense_steps"] = totals_.dense_steps;
+  j["dense_unconstrained_steps"] = totals_.dense_unconstrained;
   j["stage_ms_mean"] = stage_mean;
   j["stage_ms_max"] = stage_max;
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;

@@ -50,7 +50,8 @@ class FhhfPlanner final : public OnlinePlanner {
   void resolve_groups(const StageContext& ctx);           // ④
   bool relieve_congestion(const StageContext& ctx);       // ⑤; false: gave up
   void execute_first_step(bool fallback);                 // ⑥
-  const Config& hold_fallback(Clock::time_point t0, std::array<double, kNumStages>& ms);
+  const Config& finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms, bool dense);
+  bool pibt_around_committed();
   void record_stage_times(const std::array<double, kNumStages>& ms);
 
   void commit(int agent);
@@ -71,6 +72,7 @@ class FhhfPlanner final : public OnlinePlanner {
   bool protect_goals_;
   bool fallback_swap_;
   int fallback_hold_;
+  int dense_agents_;
   std::unique_ptr<IndividualPlanner> individual_;
   std::unique_ptr<IndividualPlanner> replanner_;  // stage-2 replanning around committed agents
   std::unique_ptr<ConflictDetector> detector_;
@@ -84,7 +86,8 @@ class FhhfPlanner final : public OnlinePlanner {
   Config current_;
   Config next_;
   int t_ = 0;
-  int hold_ = 0;  // steps the fallback keeps control for
+  int hold_ = 0;        // steps the fallback keeps control for
+  bool dense_ = false;  // this step's conflicts percolated (stage ②)
   std::optional<DistanceOracle> dist_;
   std::optional<kernels::PibtKernel> kernel_;  // the fallback's
   std::optional<TransitionChecker> checker_;
@@ -114,9 +117,11 @@ class FhhfPlanner final : public OnlinePlanner {
     int largest_group_max = 0;
     int64_t congestion_events = 0;  // failed groups handed to the congestion module
     int64_t congestion_rounds = 0;
-    int64_t commit_conflicts = 0;  // solved groups that clashed with an earlier group
-    int64_t fallbacks = 0;         // steps the stages gave up, taken by the PIBT fallback
-    int64_t held_steps = 0;        // steps after those that it kept control (fallback_hold)
+    int64_t commit_conflicts = 0;     // solved groups that clashed with an earlier group
+    int64_t fallbacks = 0;            // steps the stages gave up, taken by the PIBT fallback
+    int64_t held_steps = 0;           // steps after those that it kept control (fallback_hold)
+    int64_t dense_steps = 0;          // steps whose conflicts percolated (dense_agents)
+    int64_t dense_unconstrained = 0;  // of those, PIBT without the committed agents' steps
     std::array<double, kNumStages> stage_ms{};
     std::array<double, kNumStages> stage_ms_max{};
   } totals_;

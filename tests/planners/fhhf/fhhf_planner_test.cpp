@@ -103,5 +103,30 @@ TEST(FhhfPlanner, SameSolutionAcrossThreadsOnTheBenchmarkWarehouse) {
   EXPECT_TRUE(one.solution == two.solution) << "solutions differ between 1 and 2 threads";
 }
 
+TEST(FhhfPlanner, PercolatedConflictsTakeOnePibtStepAroundTheCommitted) {
+  // A dense instance (150 agents on 32x32) with the threshold lowered so that most steps count
+  // as percolated: no giant group is formed (no groups at all on those steps), each such step is
+  // one PIBT step around the committed agents, the solution is valid and the same at 1 and 2
+  // threads.
+  const Instance inst = random_instance(32, 32, 0.1, 150, 5);
+  auto solve_in = [&](int threads) {
+    PlanResult r;
+    tbb::task_arena arena(threads);
+    arena.execute([&] { r = run_fhhf(inst, {{"dense_agents", "10"}}, 3).result; });
+    return r;
+  };
+  const PlanResult one = solve_in(1);
+  const PlanResult two = solve_in(2);
+  ASSERT_EQ(one.status, Status::solved) << one.message;
+  EXPECT_FALSE(validate(inst, one.solution));
+  EXPECT_TRUE(one.solution == two.solution) << "solutions differ between 1 and 2 threads";
+  const Json& stats = one.stats;
+  EXPECT_GT(stats["dense_steps"].get<int>(), 0) << stats.dump();
+  EXPECT_LE(stats["dense_unconstrained_steps"].get<int>(), stats["dense_steps"].get<int>());
+  // Off (0), the same instance goes through grouping on every step.
+  const auto off = run_fhhf(inst, {{"dense_agents", "0"}}, 3);
+  EXPECT_EQ(off.result.stats["dense_steps"].get<int>(), 0);
+}
+
 }  // namespace
 }  // namespace mapfbench::fhhf
