@@ -94,6 +94,7 @@ void FhhfPlanner::reset(const Instance& instance) {
   next_.assign(size_t(n), 0);
   t_ = 0;
   hold_ = 0;
+  pibt_step_ms_ = -1;
   // Nothing map-sized per agent here: the oracle searches only when queried (inside the
   // TNBE clock, in parallel, during the first individual planning).
   dist_.emplace(*grid_, goals_);
@@ -143,21 +144,26 @@ bool FhhfPlanner::fits_committed(std::span<const int> group) const {
 }
 
 // One timestep: the paper's stages ① to ⑥ in order, each timed for the statistics.
-const Config& FhhfPlanner::step(const Budget& /*budget*/) {
+// Shortcuts (finish_step): the fallback holding control, percolated conflicts, and, only under a
+// per-step time limit, a step whose stages would overrun it.
+const Config& FhhfPlanner::step(const Budget& budget) {
   std::array<double, kNumStages> ms{};
   auto t0 = Clock::now();
   priorities_.advance(current_, goals_);
-  if (hold_ > 0) return finish_step(t0, ms, /*dense=*/false);
+  if (hold_ > 0) return finish_step(t0, ms, kHeld);
   const StageContext ctx = context();
   plan_individually(ctx);  // ①
   ms[kIndividual] = ms_since(t0);
+  if (late(budget)) return finish_step(t0, ms, kLate);
   commit_conflict_free(ctx);  // ②
   ms[kDetect] = ms_since(t0);
-  if (dense_) return finish_step(t0, ms, /*dense=*/true);
+  if (dense_) return finish_step(t0, ms, kDense);
+  if (late(budget)) return finish_step(t0, ms, kLate);
   group_conflicting(ctx);  // ③
   ms[kGroup] = ms_since(t0);
   resolve_groups(ctx);  // ④
   ms[kResolve] = ms_since(t0);
+  if (late(budget)) return finish_step(t0, ms, kLate);
   const bool gave_up = !relieve_congestion(ctx);  // ⑤
   ms[kCongestion] = ms_since(t0);
   execute_first_step(gave_up);  // ⑥
@@ -302,23 +308,40 @@ void FhhfPlanner::execute_first_step(bool fallback) {
 // agents around the committed ones' first steps, which costs about one PIBT step over
 // everyone instead of replanning one giant group).
 const Config& FhhfPlanner::finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms,
-                                       bool dense) {
-  if (dense) {
+                                       Shortcut why) {
+  const auto start = Clock::now();
+  if (why == kDense) {
     ++totals_.dense_steps;
     if (!pibt_around_committed()) {  // a committed step left someone no cell: plain PIBT
       ++totals_.dense_unconstrained;
       fallback_step();
     }
   } else {
-    --hold_;
-    ++totals_.held_steps;
+    if (why == kHeld) {
+      --hold_;
+      ++totals_.held_steps;
+    } else {
+      ++totals_.deadline_fallbacks;
+    }
     fallback_step();
   }
+  // What a one-step PIBT costs here (slow moving average): the reserve late() keeps for it.
+  const double took = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  pibt_step_ms_ = pibt_step_ms_ < 0 ? took : 0.8 * pibt_step_ms_ + 0.2 * took;
   current_.swap(next_);
   ++t_;
   ms[kMerge] = ms_since(t0);
   record_stage_times(ms);
   return current_;
+}
+
+// Under a per-step time limit only (so without one nothing depends on the clock): true when
+// what is left of the step would not cover the next stage and the fallback. The next stage is
+// estimated generously as a quarter of the limit, the fallback as twice its recent cost.
+bool FhhfPlanner::late(const Budget& budget) const {
+  if (!budget.has_step_time_limit()) return false;
+  const double reserve = 0.25 * budget.step_time_limit_ms() + 2.0 * std::max(0.0, pibt_step_ms_);
+  return budget.remaining_ms() < reserve;
 }
 
 bool FhhfPlanner::pibt_around_committed() {
@@ -428,6 +451,7 @@ Json FhhfPlanner::stats() const {
   j["fallback_held_steps"] = totals_.held_steps;
   j["dense_steps"] = totals_.dense_steps;
   j["dense_unconstrained_steps"] = totals_.dense_unconstrained;
+  j["deadline_fallbacks"] = totals_.deadline_fallbacks;
   j["stage_ms_mean"] = stage_mean;
   j["stage_ms_max"] = stage_max;
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;

@@ -40,6 +40,7 @@ class FhhfPlanner final : public OnlinePlanner {
 
  private:
   enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kMerge, kNumStages };
+  enum Shortcut { kHeld, kDense, kLate };  // why a step ends in one PIBT step (finish_step)
 
   StageContext context();
   // The stages of one step, in the paper's order.
@@ -50,7 +51,8 @@ class FhhfPlanner final : public OnlinePlanner {
   void resolve_groups(const StageContext& ctx);           // ④
   bool relieve_congestion(const StageContext& ctx);       // ⑤; false: gave up
   void execute_first_step(bool fallback);                 // ⑥
-  const Config& finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms, bool dense);
+  const Config& finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms, Shortcut why);
+  bool late(const Budget& budget) const;
   bool pibt_around_committed();
   void record_stage_times(const std::array<double, kNumStages>& ms);
 
@@ -86,8 +88,9 @@ class FhhfPlanner final : public OnlinePlanner {
   Config current_;
   Config next_;
   int t_ = 0;
-  int hold_ = 0;        // steps the fallback keeps control for
-  bool dense_ = false;  // this step's conflicts percolated (stage ②)
+  int hold_ = 0;              // steps the fallback keeps control for
+  bool dense_ = false;        // this step's conflicts percolated (stage ②)
+  double pibt_step_ms_ = -1;  // recent cost of one PIBT step over everyone (only read by late())
   std::optional<DistanceOracle> dist_;
   std::optional<kernels::PibtKernel> kernel_;  // the fallback's
   std::optional<TransitionChecker> checker_;
@@ -122,6 +125,7 @@ class FhhfPlanner final : public OnlinePlanner {
     int64_t held_steps = 0;           // steps after those that it kept control (fallback_hold)
     int64_t dense_steps = 0;          // steps whose conflicts percolated (dense_agents)
     int64_t dense_unconstrained = 0;  // of those, PIBT without the committed agents' steps
+    int64_t deadline_fallbacks = 0;   // steps cut short by the per-step time limit (late())
     std::array<double, kNumStages> stage_ms{};
     std::array<double, kNumStages> stage_ms_max{};
   } totals_;

@@ -128,5 +128,22 @@ TEST(FhhfPlanner, PercolatedConflictsTakeOnePibtStepAroundTheCommitted) {
   EXPECT_EQ(off.result.stats["dense_steps"].get<int>(), 0);
 }
 
+TEST(FhhfPlanner, StepTimeLimitFallsBackInTimeAndCountsIt) {
+  // A step limit no stage can meet: every step after stage 1 is the fallback's, counted in
+  // deadline_fallbacks; the solution stays valid. Without a limit nothing depends on the clock:
+  // no deadline fallback at all.
+  const Instance inst = random_instance(32, 32, 0.1, 40, 9);
+  const auto rushed = run_fhhf(inst, {}, 1, Budget::seconds(60).with_step_time_limit(1e-6));
+  ASSERT_EQ(rushed.result.status, Status::solved) << rushed.result.message;
+  EXPECT_FALSE(rushed.violation) << rushed.violation->message;
+  const Json& stats = rushed.result.stats;
+  EXPECT_EQ(stats["deadline_fallbacks"].get<int>(),
+            stats["steps"].get<int>() - stats["fallback_held_steps"].get<int>())
+      << stats.dump();
+  const auto free_run = run_fhhf(inst, {}, 1);
+  ASSERT_EQ(free_run.result.status, Status::solved) << free_run.result.message;
+  EXPECT_EQ(free_run.result.stats["deadline_fallbacks"].get<int>(), 0);
+}
+
 }  // namespace
 }  // namespace mapfbench::fhhf
