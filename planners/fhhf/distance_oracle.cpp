@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 
 #include "mapfbench/error.hpp"
 
@@ -34,7 +35,7 @@ int32_t unpack_g(uint64_t key) { return int32_t(kGMask - ((key >> kCellBits) & k
 
 }  // namespace
 
-DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals)
+DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks)
     : grid_(&grid), goals_(goals.begin(), goals.end()), searches_(goals.size()) {
   if (uint64_t(grid.size()) > kCellMask) throw Error("fhhf distance oracle: map too large");
   x_.resize(size_t(grid.size()));
@@ -57,6 +58,56 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals)
   for (int32_t c = 0; c < grid.size(); ++c) {
     x_[size_t(c)] = grid.x(c);
     y_[size_t(c)] = grid.y(c);
+  }
+  build_landmarks(landmarks);
+}
+
+// Farthest-first landmarks: the first is the cell farthest from the first passable cell, each
+// next one the cell farthest from all chosen so far (ties: the lowest cell, so deterministic).
+// One BFS per landmark, plus one to start; distances beyond 65534 are stored as unknown.
+void DistanceOracle::build_landmarks(int wanted) {
+  const int32_t cells = grid_->size();
+  int32_t first = -1;
+  for (int32_t c = 0; c < cells && first < 0; ++c)
+    if (grid_->passable(c)) first = c;
+  if (wanted <= 0 || first < 0) return;
+  std::vector<int32_t> dist(static_cast<size_t>(cells));
+  std::vector<int32_t> queue;
+  queue.reserve(size_t(cells));
+  std::vector<int32_t> nearest(size_t(cells), std::numeric_limits<int32_t>::max());
+  auto bfs = [&](int32_t from) {
+    std::fill(dist.begin(), dist.end(), -1);
+    queue.clear();
+    dist[size_t(from)] = 0;
+    queue.push_back(from);
+    for (size_t h = 0; h < queue.size(); ++h) {
+      const int32_t u = queue[h];
+      for (int32_t v : grid_->neighbors(u))
+        if (dist[size_t(v)] < 0) {
+          dist[size_t(v)] = dist[size_t(u)] + 1;
+          queue.push_back(v);
+        }
+    }
+  };
+  // The farthest cell from `first`'s component is the first landmark.
+  bfs(first);
+  int32_t next = queue.back();
+  num_landmarks_ = wanted;
+  landmark_dist_.assign(size_t(cells) * size_t(wanted), kFar);
+  for (int k = 0; k < wanted; ++k) {
+    bfs(next);
+    for (int32_t c : queue) {
+      const int32_t d = dist[size_t(c)];
+      landmark_dist_[size_t(c) * size_t(wanted) + size_t(k)] =
+          uint16_t(std::min<int32_t>(d, kFar - 1));
+      nearest[size_t(c)] = std::min(nearest[size_t(c)], d);
+    }
+    int32_t best = -1;
+    for (int32_t c : queue)
+      if (best < 0 || nearest[size_t(c)] > nearest[size_t(best)] ||
+          (nearest[size_t(c)] == nearest[size_t(best)] && c < best))
+        best = c;
+    next = best;
   }
 }
 
@@ -136,7 +187,7 @@ void DistanceOracle::retarget(Search& s, int32_t target) {
   for (const uint64_t key : s.open) {
     const int32_t c = unpack_cell(key), g = unpack_g(key);
     if (*find(s, c) != g) continue;
-    s.open[k++] = pack(g + manhattan(c, target), g, c);
+    s.open[k++] = pack(g + heuristic(c, target), g, c);
   }
   s.open.resize(k);
   std::make_heap(s.open.begin(), s.open.end(), std::greater<>{});
@@ -168,7 +219,7 @@ int32_t DistanceOracle::get(int agent, int32_t cell) {
       int32_t* w = slot(s, n);  // may rehash: `v` is not used below
       if (*w == kNew || (*w >= 0 && *w > g + 1)) {
         *w = g + 1;
-        s.open.push_back(pack(g + 1 + manhattan(n, cell), g + 1, n));
+        s.open.push_back(pack(g + 1 + heuristic(n, cell), g + 1, n));
         std::push_heap(s.open.begin(), s.open.end(), std::greater<>{});
       }
     }

@@ -9,6 +9,12 @@
 // any consistent heuristic at pop time, so the search may be re-aimed at each new query cell
 // (the open list is re-keyed) and closed distances stay exact.
 //
+// The heuristic is computed once per map, not per agent: the larger of the Manhattan distance
+// and a differential heuristic over a few landmarks (|d(L, u) - d(L, v)| <= d(u, v) for every
+// landmark L, by the triangle inequality; consistent, so the searches stay exact). Landmarks are
+// picked farthest-first, one BFS each; on mazes and maps with long walls this is what keeps the
+// reverse searches from flooding the map.
+//
 // Thread safety, as DistanceTable: queries for different agents may run concurrently; queries
 // for one agent must come from one thread at a time (FHHF partitions every parallel stage by
 // agent).
@@ -27,7 +33,8 @@ namespace mapfbench::fhhf {
 
 class DistanceOracle final : public Distances {
  public:
-  DistanceOracle(const Grid& grid, std::span<const int32_t> goals);
+  // `landmarks`: how many landmarks the heuristic uses (0: Manhattan only).
+  DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks = 8);
 
   // Exact 4-connected distance from `cell` to the agent's goal (kInf when unreachable).
   int32_t get(int agent, int32_t cell) override;
@@ -68,10 +75,25 @@ class DistanceOracle final : public Distances {
   int32_t manhattan(int32_t a, int32_t b) const {
     return std::abs(x_[size_t(a)] - x_[size_t(b)]) + std::abs(y_[size_t(a)] - y_[size_t(b)]);
   }
+  // Admissible, consistent estimate of d(a, b): Manhattan or the landmarks' bound, the larger.
+  int32_t heuristic(int32_t a, int32_t b) const {
+    int32_t h = manhattan(a, b);
+    const uint16_t* la = &landmark_dist_[size_t(a) * size_t(num_landmarks_)];
+    const uint16_t* lb = &landmark_dist_[size_t(b) * size_t(num_landmarks_)];
+    for (int k = 0; k < num_landmarks_; ++k) {
+      if (la[k] == kFar || lb[k] == kFar) continue;  // another component than the landmark's
+      h = std::max(h, std::abs(int32_t(la[k]) - int32_t(lb[k])));
+    }
+    return h;
+  }
+  void build_landmarks(int wanted);
 
   const Grid* grid_;
   std::vector<int32_t> goals_;
-  std::vector<int32_t> x_, y_;  // coordinates per cell (no divisions in the heuristic)
+  std::vector<int32_t> x_, y_;              // coordinates per cell (no divisions in the heuristic)
+  static constexpr uint16_t kFar = 0xffff;  // landmark distance: unreachable (or too far)
+  int num_landmarks_ = 0;
+  std::vector<uint16_t> landmark_dist_;  // cell-major: the landmarks of one cell side by side
   std::vector<Search> searches_;
   // Initial tables of all agents, allocated once untouched and advised onto huge pages: on
   // virtual machines a page fault costs microseconds, and 900 agents x 8 KiB of fresh 4 KiB

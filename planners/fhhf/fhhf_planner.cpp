@@ -64,6 +64,11 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
           "when more agents than this still conflict after stage 1, grouping would give one "
           "giant group: the step is then one PIBT step over them with the committed agents' "
           "first steps fixed (0: never). Above the paper's densities",
+          at_least(0))),
+      landmarks_(params.get<int>(
+          "landmarks", 8,
+          "landmarks of the distance oracle's heuristic (one BFS each, once per run; 0: "
+          "Manhattan only). Distances stay exact whatever the value",
           at_least(0))) {
   individual_ = make_component<IndividualPlanner>(params, ctx, "balanced_greedy",
                                                   "stage 1: individual H-step planner");
@@ -97,7 +102,7 @@ void FhhfPlanner::reset(const Instance& instance) {
   pibt_step_ms_ = -1;
   // Nothing map-sized per agent here: the oracle searches only when queried (inside the
   // TNBE clock, in parallel, during the first individual planning).
-  dist_.emplace(*grid_, goals_);
+  dist_.emplace(*grid_, goals_, landmarks_);
   kernel_.emplace(*grid_);
   if (fallback_swap_) kernel_->set_swap(goals_);
   checker_.emplace(*grid_);

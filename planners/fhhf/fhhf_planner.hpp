@@ -75,6 +75,7 @@ class FhhfPlanner final : public OnlinePlanner {
   bool fallback_swap_;
   int fallback_hold_;
   int dense_agents_;
+  int landmarks_;
   std::unique_ptr<IndividualPlanner> individual_;
   std::unique_ptr<IndividualPlanner> replanner_;  // stage-2 replanning around committed agents
   std::unique_ptr<ConflictDetector> detector_;

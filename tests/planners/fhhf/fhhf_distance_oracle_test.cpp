@@ -11,11 +11,15 @@
 namespace mapfbench::fhhf {
 namespace {
 
-TEST(FhhfDistanceOracle, MatchesFullBfsOnRandomQueries) {
+class FhhfDistanceOracleLandmarks : public ::testing::TestWithParam<int> {};
+
+// Exact with the Manhattan heuristic alone (0 landmarks) and with the landmarks' differential
+// heuristic (on maps with several components, whose cells the landmarks do not reach).
+TEST_P(FhhfDistanceOracleLandmarks, MatchesFullBfsOnRandomQueries) {
   for (uint64_t seed : {1u, 2u, 3u}) {
     const Instance inst = testing::random_instance(40, 30, 0.25, 20, seed);
     const Grid& g = *inst.grid;
-    DistanceOracle oracle_engine(g, inst.goals);
+    DistanceOracle oracle_engine(g, inst.goals, GetParam());
     DistanceTable bfs_engine(g, inst.goals);
     Distances& oracle = oracle_engine;
     Distances& bfs = bfs_engine;
@@ -36,6 +40,26 @@ TEST(FhhfDistanceOracle, MatchesFullBfsOnRandomQueries) {
     // 25 % obstacles leave pockets cut off from the goals: kInf is exercised too.
     EXPECT_GT(unreachable, 0) << "seed " << seed;
   }
+}
+
+INSTANTIATE_TEST_SUITE_P(Heuristics, FhhfDistanceOracleLandmarks, ::testing::Values(0, 1, 8));
+
+TEST(FhhfDistanceOracle, LandmarksCutTheExpansionsOnAMaze) {
+  // A serpentine corridor: Manhattan points through the walls, the landmarks along the corridor.
+  std::vector<std::string> rows;
+  for (int y = 0; y < 21; ++y) {
+    std::string r(41, '.');
+    if (y % 2 == 1)
+      for (int x = 0; x < 41; ++x)
+        if (x != ((y / 2) % 2 == 0 ? 40 : 0)) r[size_t(x)] = '@';
+    rows.push_back(r);
+  }
+  const Instance inst = mapfbench::testing::make_instance(mapfbench::testing::grid_from_rows(rows),
+                                                          {{0, 0}}, {{0, 20}});
+  DistanceOracle manhattan(*inst.grid, inst.goals, 0), landmarks(*inst.grid, inst.goals, 8);
+  const int32_t start = inst.starts[0];
+  ASSERT_EQ(manhattan.get(0, start), landmarks.get(0, start));
+  EXPECT_LT(landmarks.expansions(0), manhattan.expansions(0));
 }
 
 TEST(FhhfDistanceOracle, ExploresFarLessThanBfsForOneQuery) {
