@@ -120,6 +120,7 @@ void DistanceOracle::init(int agent, Search& s, int32_t goal) {
   *slot(s, goal) = 0;
   s.open.push_back(pack(0, 0, goal));
   s.target = goal;
+  s.goal = goal;
 }
 
 void DistanceOracle::grow(Search& s) {
@@ -172,6 +173,10 @@ int32_t DistanceOracle::known(const Search& s, int32_t cell) const {
       if (const int32_t* w = find(s, n); w && *w <= kClosed0)
         lower = std::max(lower, kClosed0 - *w - 1);
     if (*v <= lower) return *v;
+    // The heuristic bounds it from below too, and on a 4-connected grid (bipartite) every walk
+    // between two cells has the same parity, so d = g as soon as g - h < 2. This answers most
+    // queries for the neighbour that leads away from the goal, which PIBT asks about every step.
+    if (*v - heuristic(cell, s.goal) < 2) return *v;
   }
   return s.exhausted ? kInf : -1;
 }

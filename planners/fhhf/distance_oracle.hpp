@@ -62,6 +62,7 @@ class DistanceOracle final : public Distances {
     uint32_t used = 0;
     std::vector<uint64_t> open;
     int32_t target = -1;
+    int32_t goal = -1;
     bool exhausted = false;
     int64_t expanded = 0;
   };
