@@ -24,6 +24,9 @@ constexpr int kCellBits = 22;
 constexpr int kGBits = 20;
 constexpr int32_t kNearTarget = 3;
 constexpr size_t kReaimOpenMin = 4096;
+// Landmarks are kept only when the true distances from them exceed Manhattan by more than this
+// factor on average (1.0: empty maps and warehouses; 1.05: Berlin_1_256; 4: mazes).
+constexpr double kLandmarkGain = 1.02;
 constexpr uint64_t kCellMask = (uint64_t(1) << kCellBits) - 1;
 constexpr uint64_t kGMask = (uint64_t(1) << kGBits) - 1;
 uint64_t pack(int32_t f, int32_t g, int32_t cell) {
@@ -94,10 +97,13 @@ void DistanceOracle::build_landmarks(int wanted) {
   int32_t next = queue.back();
   num_landmarks_ = wanted;
   landmark_dist_.assign(size_t(cells) * size_t(wanted), kFar);
+  int64_t sum_dist = 0, sum_manhattan = 0;
   for (int k = 0; k < wanted; ++k) {
     bfs(next);
     for (int32_t c : queue) {
       const int32_t d = dist[size_t(c)];
+      sum_dist += d;
+      sum_manhattan += manhattan(c, next);
       landmark_dist_[size_t(c) * size_t(wanted) + size_t(k)] =
           uint16_t(std::min<int32_t>(d, kFar - 1));
       nearest[size_t(c)] = std::min(nearest[size_t(c)], d);
@@ -108,6 +114,12 @@ void DistanceOracle::build_landmarks(int wanted) {
           (nearest[size_t(c)] == nearest[size_t(best)] && c < best))
         best = c;
     next = best;
+  }
+  // Where Manhattan is already (almost) the true distance from the landmarks (open maps,
+  // warehouses) the landmarks cannot tighten it and only cost lookups: drop them.
+  if (double(sum_dist) <= kLandmarkGain * double(sum_manhattan)) {
+    num_landmarks_ = 0;
+    landmark_dist_ = {};
   }
 }
 

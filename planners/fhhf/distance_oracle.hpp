@@ -42,6 +42,8 @@ class DistanceOracle final : public Distances {
   int32_t peek(int agent, int32_t cell) const;
 
   int num_agents() const override { return static_cast<int>(searches_.size()); }
+  // Landmarks in use: those asked for, or 0 where Manhattan is as good (see build_landmarks).
+  int num_landmarks() const { return num_landmarks_; }
   int64_t expansions(int agent) const { return searches_[size_t(agent)].expanded; }
   int64_t total_expansions() const;
 

@@ -460,6 +460,7 @@ Json FhhfPlanner::stats() const {
   j["stage_ms_mean"] = stage_mean;
   j["stage_ms_max"] = stage_max;
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;
+  j["distance_landmarks"] = dist_ ? dist_->num_landmarks() : 0;
   return j;
 }
 
