@@ -96,6 +96,8 @@ struct SweepWork {
   const std::vector<size_t>& units;  // the shard's, in plan order
   SweepStore& store;
   SweepProgress& progress;
+  std::function<void(const Json&, size_t, size_t)> on_record;
+  size_t to_run = 0;
   std::atomic<size_t> next{0}, ran{0}, failed{0};
   std::mutex fatal_mutex;
   std::exception_ptr fatal;
@@ -125,7 +127,7 @@ Json record_of(const SweepWork& w, const SweepRun& planned,
   const SweepVariant& variant = w.plan.variants[run.variant];
   Json record;
   if (w.cfg.isolation == "process") {
-    const double hard = run.spec.time_limit_s * 1.5 + 30.0;
+    const double hard = run.spec.time_limit_s * 1.5 + w.cfg.kill_grace_s;
     record = run_in_child(run, variant, w.cfg.memory_limit_mb, hard);
   } else {
     record = run_in_process(run, variant, cache);
@@ -141,9 +143,10 @@ void run_unit(SweepWork& w, size_t unit, std::shared_ptr<const Instance>& cache)
     if (w.store.contains(planned.run_id)) continue;
     const Json record = record_of(w, planned, cache);
     w.store.append(record);
-    ++w.ran;
+    const size_t done = ++w.ran;
     if (!ok(record)) ++w.failed;
     w.progress.done(!ok(record));
+    if (w.on_record) w.on_record(record, done, w.to_run);
   }
 }
 
@@ -184,6 +187,12 @@ SweepSummary run_sweep(const SweepConfig& cfg, const SweepPlan& plan, const Swee
   const auto units = shard_units(plan, o.shard_index, o.shard_count);
   if (o.jobs < 1) throw Error("--jobs must be at least 1");
 
+  // Before anything is written: two sweeps on one folder would interleave their records.
+  const SweepLock lock(o.out_dir);
+  if (!lock.taken_over_from().empty())
+    std::fprintf(stderr,
+                 "sweep: %s was left by a sweep that is no longer running (%s); taking it over\n",
+                 lock.path().c_str(), lock.taken_over_from().c_str());
   materialize_sweep_assets(cfg, o.out_dir);
   SweepStore store(o.out_dir, o.resume);
   if (store.repaired_bytes() > 0)
@@ -194,6 +203,8 @@ SweepSummary run_sweep(const SweepConfig& cfg, const SweepPlan& plan, const Swee
 
   SweepProgress progress(sum.planned - sum.skipped, sum.skipped, o.progress);
   SweepWork w(cfg, plan, units, store, progress);
+  w.on_record = o.on_record;
+  w.to_run = sum.planned - sum.skipped;
   run_workers(w, std::max(1, std::min<int>(o.jobs, int(units.size()))));
   progress.finish();
   if (w.fatal) std::rethrow_exception(w.fatal);
