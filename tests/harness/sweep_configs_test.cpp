@@ -26,6 +26,9 @@ const std::map<std::string, size_t> kRuns = {
     {"ablations/ablation-resolver.yaml", 120},
     {"ablations/ablation-congestion.yaml", 120},
     {"suite/movingai-all.yaml", 3600},
+    {"scale/scale-maps.yaml", 300},
+    {"scale/scale-density.yaml", 24},
+    {"scale/scale-paper.yaml", 10},
 };
 
 bool registered(const std::string& name) { return Registry<Planner>::instance().contains(name); }
