@@ -48,7 +48,28 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
           "treat a group plan with no progress over the horizon as failed (congestion)")),
       protect_goals_(params.get<bool>(
           "protect_goals", true,
-          "commit agents resting on their goals in stage 2 (released only by congestion)")) {
+          "commit agents resting on their goals in stage 2 (released only by congestion)")),
+      fallback_swap_(params.get<bool>(
+          "fallback_swap", true,
+          "the swap operation in the one-step PIBT fallback: without it two agents meeting "
+          "head-on in a one-wide corridor push each other back and forth forever")),
+      fallback_hold_(params.get<int>(
+          "fallback_hold", -1,
+          "steps the one-step PIBT fallback keeps control once it had to step in (-1: the "
+          "horizon H); alternating its steps with the stages' plans can undo what it started, "
+          "e.g. two agents swapping order in a one-wide corridor",
+          at_least(-1))),
+      dense_agents_(params.get<int>(
+          "dense_agents", 1500,
+          "when more agents than this still conflict after stage 1, grouping would give one "
+          "giant group: the step is then one PIBT step over them with the committed agents' "
+          "first steps fixed (0: never). Above the paper's densities",
+          at_least(0))),
+      landmarks_(params.get<int>(
+          "landmarks", 8,
+          "landmarks of the distance oracle's heuristic (one BFS each, once per run; 0: "
+          "Manhattan only). Distances stay exact whatever the value",
+          at_least(0))) {
   individual_ = make_component<IndividualPlanner>(params, ctx, "balanced_greedy",
                                                   "stage 1: individual H-step planner");
   replanner_ = make_component<IndividualPlanner>(
@@ -77,10 +98,13 @@ void FhhfPlanner::reset(const Instance& instance) {
   current_ = instance.starts;
   next_.assign(size_t(n), 0);
   t_ = 0;
+  hold_ = 0;
+  pibt_step_ms_ = -1;
   // Nothing map-sized per agent here: the oracle searches only when queried (inside the
   // TNBE clock, in parallel, during the first individual planning).
-  dist_.emplace(*grid_, goals_);
+  dist_.emplace(*grid_, goals_, landmarks_);
   kernel_.emplace(*grid_);
+  if (fallback_swap_) kernel_->set_swap(goals_);
   checker_.emplace(*grid_);
   priorities_.reset(n, seed_);
   paths_.resize(n, horizon_);
@@ -125,19 +149,26 @@ bool FhhfPlanner::fits_committed(std::span<const int> group) const {
 }
 
 // One timestep: the paper's stages ① to ⑥ in order, each timed for the statistics.
-const Config& FhhfPlanner::step(const Budget& /*budget*/) {
+// Shortcuts (finish_step): the fallback holding control, percolated conflicts, and, only under a
+// per-step time limit, a step whose stages would overrun it.
+const Config& FhhfPlanner::step(const Budget& budget) {
   std::array<double, kNumStages> ms{};
   auto t0 = Clock::now();
   priorities_.advance(current_, goals_);
+  if (hold_ > 0) return finish_step(t0, ms, kHeld);
   const StageContext ctx = context();
   plan_individually(ctx);  // ①
   ms[kIndividual] = ms_since(t0);
+  if (late(budget)) return finish_step(t0, ms, kLate);
   commit_conflict_free(ctx);  // ②
   ms[kDetect] = ms_since(t0);
+  if (dense_) return finish_step(t0, ms, kDense);
+  if (late(budget)) return finish_step(t0, ms, kLate);
   group_conflicting(ctx);  // ③
   ms[kGroup] = ms_since(t0);
   resolve_groups(ctx);  // ④
   ms[kResolve] = ms_since(t0);
+  if (late(budget)) return finish_step(t0, ms, kLate);
   const bool gave_up = !relieve_congestion(ctx);  // ⑤
   ms[kCongestion] = ms_since(t0);
   execute_first_step(gave_up);  // ⑥
@@ -175,8 +206,9 @@ void FhhfPlanner::commit_conflict_free(const StageContext& ctx) {
       remaining_.push_back(a);
   }
   totals_.finalized_stage1 += n - int64_t(remaining_.size());
+  dense_ = dense_agents_ > 0 && int(remaining_.size()) > dense_agents_;
   pairs_ = conflicts_.pairs;
-  for (int round = 0; round < replan_rounds_ && !remaining_.empty(); ++round)
+  for (int round = 0; round < replan_rounds_ && !remaining_.empty() && !dense_; ++round)
     replan_around_committed(ctx);
   totals_.finalized_stage2 += n - int64_t(remaining_.size());
 }
@@ -267,9 +299,69 @@ bool FhhfPlanner::relieve_congestion(const StageContext& ctx) {
 
 // ⑥ Merge and execute the first step only.
 void FhhfPlanner::execute_first_step(bool fallback) {
-  if (fallback || !merge_first_step()) fallback_step();
+  if (fallback || !merge_first_step()) {
+    ++totals_.fallbacks;
+    fallback_step();
+    hold_ = fallback_hold_ < 0 ? horizon_ : fallback_hold_;
+  }
   current_.swap(next_);
   ++t_;
+}
+
+// A step that skips stages ③ to ⑤: while the fallback holds control (its step, stages ① and ②
+// skipped too), or when the conflicts percolated (`dense`: one PIBT step over the conflicting
+// agents around the committed ones' first steps, which costs about one PIBT step over
+// everyone instead of replanning one giant group).
+const Config& FhhfPlanner::finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms,
+                                       Shortcut why) {
+  const auto start = Clock::now();
+  if (why == kDense) {
+    ++totals_.dense_steps;
+    if (!pibt_around_committed()) {  // a committed step left someone no cell: plain PIBT
+      ++totals_.dense_unconstrained;
+      fallback_step();
+    }
+  } else {
+    if (why == kHeld) {
+      --hold_;
+      ++totals_.held_steps;
+    } else {
+      ++totals_.deadline_fallbacks;
+    }
+    fallback_step();
+  }
+  // What a one-step PIBT costs here (slow moving average): the reserve late() keeps for it.
+  const double took = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  pibt_step_ms_ = pibt_step_ms_ < 0 ? took : 0.8 * pibt_step_ms_ + 0.2 * took;
+  current_.swap(next_);
+  ++t_;
+  ms[kMerge] = ms_since(t0);
+  record_stage_times(ms);
+  return current_;
+}
+
+// Under a per-step time limit only (so without one nothing depends on the clock): true when
+// what is left of the step would not cover the next stage and the fallback. The next stage is
+// estimated generously as a quarter of the limit, the fallback as twice its recent cost.
+bool FhhfPlanner::late(const Budget& budget) const {
+  if (!budget.has_step_time_limit()) return false;
+  const double reserve = 0.25 * budget.step_time_limit_ms() + 2.0 * std::max(0.0, pibt_step_ms_);
+  return budget.remaining_ms() < reserve;
+}
+
+bool FhhfPlanner::pibt_around_committed() {
+  const int n = int(current_.size());
+  // Agents resting on their goals stay free: fixed, they would block a corridor forever (the
+  // congestion module that releases them is skipped on these steps); PIBT pushes them if needed.
+  for (int a = 0; a < n; ++a) {
+    const bool fixed = committed_[size_t(a)] && current_[size_t(a)] != goals_[size_t(a)];
+    next_[size_t(a)] = fixed ? paths_.row(a)[1] : kernels::PibtKernel::kUndecided;
+  }
+  if (!kernel_->constraints_consistent(current_, next_)) return false;
+  priorities_.sort(order_);
+  auto d = [&](int i, int32_t c) { return dist_->get(i, c); };
+  if (!kernel_->step(current_, next_, order_, d, seed_, t_)) return false;
+  return !checker_->check(current_, next_, t_).has_value();
 }
 
 void FhhfPlanner::record_stage_times(const std::array<double, kNumStages>& ms) {
@@ -333,7 +425,6 @@ bool FhhfPlanner::merge_first_step() {
 
 void FhhfPlanner::fallback_step() {
   // One-step PIBT over all agents without constraints always yields a valid step.
-  ++totals_.fallbacks;
   priorities_.sort(order_);
   std::fill(next_.begin(), next_.end(), kernels::PibtKernel::kUndecided);
   auto d = [&](int i, int32_t c) { return dist_->get(i, c); };
@@ -362,9 +453,14 @@ Json FhhfPlanner::stats() const {
   j["congestion_rounds"] = totals_.congestion_rounds;
   j["commit_conflicts"] = totals_.commit_conflicts;
   j["fallbacks"] = totals_.fallbacks;
+  j["fallback_held_steps"] = totals_.held_steps;
+  j["dense_steps"] = totals_.dense_steps;
+  j["dense_unconstrained_steps"] = totals_.dense_unconstrained;
+  j["deadline_fallbacks"] = totals_.deadline_fallbacks;
   j["stage_ms_mean"] = stage_mean;
   j["stage_ms_max"] = stage_max;
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;
+  j["distance_landmarks"] = dist_ ? dist_->num_landmarks() : 0;
   return j;
 }
 

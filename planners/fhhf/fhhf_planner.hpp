@@ -40,6 +40,7 @@ class FhhfPlanner final : public OnlinePlanner {
 
  private:
   enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kMerge, kNumStages };
+  enum Shortcut { kHeld, kDense, kLate };  // why a step ends in one PIBT step (finish_step)
 
   StageContext context();
   // The stages of one step, in the paper's order.
@@ -50,6 +51,9 @@ class FhhfPlanner final : public OnlinePlanner {
   void resolve_groups(const StageContext& ctx);           // ④
   bool relieve_congestion(const StageContext& ctx);       // ⑤; false: gave up
   void execute_first_step(bool fallback);                 // ⑥
+  const Config& finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms, Shortcut why);
+  bool late(const Budget& budget) const;
+  bool pibt_around_committed();
   void record_stage_times(const std::array<double, kNumStages>& ms);
 
   void commit(int agent);
@@ -68,6 +72,10 @@ class FhhfPlanner final : public OnlinePlanner {
   int replan_rounds_;
   bool stall_is_failure_;
   bool protect_goals_;
+  bool fallback_swap_;
+  int fallback_hold_;
+  int dense_agents_;
+  int landmarks_;
   std::unique_ptr<IndividualPlanner> individual_;
   std::unique_ptr<IndividualPlanner> replanner_;  // stage-2 replanning around committed agents
   std::unique_ptr<ConflictDetector> detector_;
@@ -81,6 +89,9 @@ class FhhfPlanner final : public OnlinePlanner {
   Config current_;
   Config next_;
   int t_ = 0;
+  int hold_ = 0;              // steps the fallback keeps control for
+  bool dense_ = false;        // this step's conflicts percolated (stage ②)
+  double pibt_step_ms_ = -1;  // recent cost of one PIBT step over everyone (only read by late())
   std::optional<DistanceOracle> dist_;
   std::optional<kernels::PibtKernel> kernel_;  // the fallback's
   std::optional<TransitionChecker> checker_;
@@ -110,8 +121,12 @@ class FhhfPlanner final : public OnlinePlanner {
     int largest_group_max = 0;
     int64_t congestion_events = 0;  // failed groups handed to the congestion module
     int64_t congestion_rounds = 0;
-    int64_t commit_conflicts = 0;  // solved groups that clashed with an earlier group
-    int64_t fallbacks = 0;         // steps taken by the one-step PIBT fallback
+    int64_t commit_conflicts = 0;     // solved groups that clashed with an earlier group
+    int64_t fallbacks = 0;            // steps the stages gave up, taken by the PIBT fallback
+    int64_t held_steps = 0;           // steps after those that it kept control (fallback_hold)
+    int64_t dense_steps = 0;          // steps whose conflicts percolated (dense_agents)
+    int64_t dense_unconstrained = 0;  // of those, PIBT without the committed agents' steps
+    int64_t deadline_fallbacks = 0;   // steps cut short by the per-step time limit (late())
     std::array<double, kNumStages> stage_ms{};
     std::array<double, kNumStages> stage_ms_max{};
   } totals_;

@@ -28,6 +28,9 @@ const std::map<std::string, size_t> kRuns = {
     {"suite/movingai-all.yaml", 3600},
     {"bench/cold-start.yaml", 60},
     {"bench/cold-start-process.yaml", 60},
+    {"scale/scale-maps.yaml", 300},
+    {"scale/scale-density.yaml", 24},
+    {"scale/scale-paper.yaml", 10},
 };
 
 bool registered(const std::string& name) { return Registry<Planner>::instance().contains(name); }
