@@ -8,8 +8,9 @@ list(FILTER MAPFBENCH_TEST_SOURCES EXCLUDE REGEX "/tests/consumer/")
 # tests/fuzz/ has its own targets (libFuzzer, or a corpus replay without it), below.
 list(FILTER MAPFBENCH_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")
 add_executable(mapfbench_tests ${MAPFBENCH_TEST_SOURCES})
+find_package(ZLIB REQUIRED)  # the replay test decodes the PNGs it encodes
 target_link_libraries(mapfbench_tests PRIVATE mapfbench_all_components mapfbench_harness GTest::gtest
-                                              GTest::gtest_main mapfbench_options)
+                                              GTest::gtest_main ZLIB::ZLIB mapfbench_options)
 target_include_directories(mapfbench_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(mapfbench_tests PRIVATE
   MAPFBENCH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -67,7 +68,8 @@ foreach(script ${MAPFBENCH_SCRIPT_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME script_${name} COMMAND bash ${script} $<TARGET_FILE:mapfbench>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  # Exit 77: the script cannot run here (e.g. no root for a tmpfs) and says why: skipped.
+  # Exit 77: the script cannot run here and says why (e.g. no Chromium for the replay's browser
+  # test, no root for a tmpfs): skipped.
   set_tests_properties(script_${name} PROPERTIES ENVIRONMENT "MAPFBENCH_PYTHON=${Python3_EXECUTABLE}"
                        SKIP_RETURN_CODE 77)
 endforeach()

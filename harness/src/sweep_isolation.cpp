@@ -35,7 +35,7 @@ Json failure_record(const SweepRun& run, const SweepVariant& variant, const std:
 }
 
 Json run_in_process(const SweepRun& run, const SweepVariant& variant,
-                    std::shared_ptr<const Instance>& cache) {
+                    std::shared_ptr<const Instance>& cache, const OutcomeHook& hook) {
   try {
     // A lifelong run loads its own instance (run_one hands it to run_lifelong).
     if (!run.spec.lifelong &&
@@ -49,6 +49,7 @@ Json run_in_process(const SweepRun& run, const SweepVariant& variant,
           fmt::format("internal: run_id {} at expansion but {} at run time (resolved "
                       "parameters changed between the two)",
                       run.run_id, out.record["run_id"].get<std::string>()));
+    if (hook) hook(out, out.record);
     return out.record;
   } catch (const std::bad_alloc&) {
     return failure_record(run, variant, "error", "out of memory (std::bad_alloc)");
@@ -100,8 +101,8 @@ double pages_to_mb(long pages) {
 // The child's side: tell the parent its resident size before the run (what it inherited from
 // the sweep is not the run's memory), run, send the record, and leave without running the
 // parent's destructors.
-[[noreturn]] void run_child(int fd, pid_t parent, const SweepRun& run,
-                            const SweepVariant& variant) {
+[[noreturn]] void run_child(int fd, pid_t parent, const SweepRun& run, const SweepVariant& variant,
+                            const OutcomeHook& hook) {
   // If the sweep is killed (kill -9, a preempted Slurm task), its runs die with it instead of
   // planning on for minutes and stealing cores from the resumed sweep's timings.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -109,7 +110,7 @@ double pages_to_mb(long pages) {
   const int64_t baseline = resident_pages(::getpid());
   write_all(fd, std::string(reinterpret_cast<const char*>(&baseline), sizeof(baseline)));
   std::shared_ptr<const Instance> cache;
-  Json r = run_in_process(run, variant, cache);
+  Json r = run_in_process(run, variant, cache, hook);
   write_all(fd, r.dump());
   ::close(fd);
   ::_exit(0);
@@ -184,8 +185,9 @@ Json record_from_child(const ChildAnswer& a, const SweepRun& run, const SweepVar
   if (a.killed)
     return failure_record(run, variant, "timeout",
                           fmt::format("killed: the run did not return within {:.1f} s (its time "
-                                      "limit x 1.5 plus kill_grace_s)",
-                                      hard_limit_s));
+                                      "limit x {} plus kill_grace_s{})",
+                                      hard_limit_s, run.spec.warm_up ? "3" : "1.5",
+                                      run.spec.warm_up ? ": the warm-up and the run" : ""));
   if (a.over_memory) {
     Json r = failure_record(
         run, variant, "error",
@@ -217,7 +219,7 @@ Json record_from_child(const ChildAnswer& a, const SweepRun& run, const SweepVar
 }  // namespace
 
 Json run_in_child(const SweepRun& run, const SweepVariant& variant, int memory_limit_mb,
-                  double hard_limit_s) {
+                  double hard_limit_s, const OutcomeHook& hook) {
   // The watchdog reads /proc: without it a memory limit would silently not be enforced.
   if (memory_limit_mb > 0 && resident_pages(::getpid()) < 0)
     return failure_record(run, variant, "error",
@@ -237,7 +239,7 @@ Json run_in_child(const SweepRun& run, const SweepVariant& variant, int memory_l
   }
   if (pid == 0) {
     ::close(fds[0]);
-    run_child(fds[1], parent, run, variant);
+    run_child(fds[1], parent, run, variant, hook);
   }
   ::close(fds[1]);
   return record_from_child(wait_for_child(pid, fds[0], hard_limit_s, memory_limit_mb), run, variant,

@@ -30,6 +30,11 @@ const std::map<std::string, size_t> kRuns = {
     {"lifelong/lorr.yaml", 3},
     {"lifelong/warehouse.yaml", 9},
     {"lifelong/quick.yaml", 18},
+    {"bench/cold-start.yaml", 60},
+    {"bench/cold-start-process.yaml", 60},
+    {"scale/scale-maps.yaml", 300},
+    {"scale/scale-density.yaml", 24},
+    {"scale/scale-paper.yaml", 10},
 };
 
 bool registered(const std::string& name) { return Registry<Planner>::instance().contains(name); }

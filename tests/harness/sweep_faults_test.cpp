@@ -114,9 +114,23 @@ TEST(SweepFaults, ARunFarPastItsTimeLimitIsKilledAsATimeoutAndTheSweepGoesOn) {
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r.at("test_sleep")["status"], "timeout");
   EXPECT_EQ(r.at("test_sleep")["error"],
+            "killed: the run did not return within 0.9 s (its time limit x 3 plus "
+            "kill_grace_s: the warm-up and the run)");
+  EXPECT_TRUE(r.at("pibt")["success"].get<bool>()) << r.at("pibt").dump();
+}
+
+TEST(SweepFaults, WithoutTheWarmUpTheHardLimitIsOneAndAHalfTimesTheTimeLimit) {
+  const SweepConfig cfg =
+      parse_cfg(one_instance() +
+                "time_limit_s: 0.2\nkill_grace_s: 0.3\nwarmup: false\n"
+                "planners:\n  - planner: test_sleep\n    params: {obey: false}\n");
+  const std::string out = fresh_dir("sweep-hang-cold");
+  run_quiet(cfg, expand_sweep(cfg, out), out);
+  const auto r = by_label(out);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r.at("test_sleep")["error"],
             "killed: the run did not return within 0.6 s (its time limit x 1.5 plus "
             "kill_grace_s)");
-  EXPECT_TRUE(r.at("pibt")["success"].get<bool>()) << r.at("pibt").dump();
 }
 
 TEST(SweepFaults, OneSweepPerFolderInThisProcess) {

@@ -44,6 +44,9 @@ struct RunSpec {
   // scenario and agent count above are unused (the problem, or map_path with the generator,
   // gives the instance).
   std::optional<LifelongSpec> lifelong;
+  // Solve once untimed first, with a planner of its own, so the timed run finds the process as
+  // a run of this instance leaves it (faulted-in memory, started threads); see warm_up_run.
+  bool warm_up = false;
 };
 
 // A planner built from a spec: the object, and its fully resolved parameters.
@@ -63,6 +66,9 @@ std::string make_run_id(const RunSpec& spec, const Json& resolved_params);
 struct RunOutcome {
   Json record;
   Solution solution;  // empty unless solved
+  // When the run did not succeed: what the planner returned anyway (a partial solution, or one
+  // the validator rejected), else empty.
+  Solution partial;
   std::shared_ptr<const Instance> instance;
 };
 
@@ -71,6 +77,18 @@ struct RunOutcome {
 // `instance` may be given to reuse an already loaded instance. A lifelong spec is run by
 // run_lifelong (its record only; `instance` is unused).
 RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance = nullptr);
+
+// The untimed warm-up of a run: a planner of its own solves `instance` under the run's threads
+// and time limit (an anytime planner stops at its first solution), then is destroyed. Returns
+// its wall time in ms. Why: the first solve in a process pays for page faults on fresh memory,
+// TBB's worker start and lazy initialisation, which its repeats do not (docs/sweeps.md,
+// "Timing").
+double warm_up_run(const RunSpec& spec, const Instance& instance);
+
+// Makes the process keep the memory a run frees (no trimming, no per-allocation mmap), so a
+// later run reuses pages already faulted in instead of faulting fresh ones. Called by run_one;
+// idempotent.
+void keep_freed_memory();
 
 // A record for a run that could not even start (bad input), with success=false and `error`.
 Json error_record(const RunSpec& spec, const std::string& run_id, const std::string& error);
