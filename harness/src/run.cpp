@@ -21,6 +21,7 @@
 
 #include "fnv1a.hpp"
 #include "mapfbench/distance_table.hpp"
+#include "mapfbench/harness/lifelong_run.hpp"
 #include "mapfbench/metrics.hpp"
 #include "mapfbench/observer.hpp"
 #include "mapfbench/validator.hpp"
@@ -43,6 +44,8 @@ Params params_of(const RunSpec& spec) {
 
 Json nullable(const std::optional<std::string>& s) { return s ? Json(*s) : Json(nullptr); }
 
+}  // namespace
+
 // The threads a run's arena of `threads` can actually get: TBB never runs more than its global
 // limit (the machine's hardware threads unless restricted), whatever the arena asks for.
 int threads_used(int threads) {
@@ -50,8 +53,6 @@ int threads_used(int threads) {
       tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
   return int(std::min<size_t>(size_t(std::max(1, threads)), limit));
 }
-
-}  // namespace
 
 const char* build_type() { return MAPFBENCH_BUILD_TYPE; }
 
@@ -96,6 +97,8 @@ std::string make_run_id(const RunSpec& spec, const Json& resolved_params) {
   // Only when set, so the ids of runs without a step limit stay what they were.
   if (spec.step_time_limit_ms) key["step_time_limit_ms"] = *spec.step_time_limit_ms;
   if (!spec.budget_match.empty()) key["budget_match"] = spec.budget_match;
+  // Only for lifelong runs, so the ids of the others stay what they were.
+  if (spec.lifelong) key["lifelong"] = lifelong_identity(spec);
   return fmt::format("{:016x}", fnv1a(key.dump()));
 }
 
@@ -143,6 +146,7 @@ Json base_record(const RunSpec& spec, const std::string& run_id, const Json& par
 }  // namespace
 
 Json error_record(const RunSpec& spec, const std::string& run_id, const std::string& error) {
+  if (spec.lifelong) return lifelong_error_record(spec, run_id, error);
   Json r = base_record(spec, run_id, Json::object(), Json::object());
   r["error"] = error;
   return r;
@@ -308,6 +312,11 @@ double warm_up_run(const RunSpec& spec, const Instance& instance) {
 
 RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance) {
   keep_freed_memory();
+  if (spec.lifelong) {
+    RunOutcome out;
+    out.record = run_lifelong(spec).record;
+    return out;
+  }
   ResolvedPlanner rp = resolve_planner(spec);
   const std::string run_id = make_run_id(spec, rp.params);
   if (!instance)

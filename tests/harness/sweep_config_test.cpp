@@ -29,7 +29,7 @@ TEST(SweepConfig, UnknownTopLevelKeyNamesFileLineAndAcceptedKeys) {
             "name, maps, scenarios, agents, horizons, seeds, repeats, time_limit_s, "
             "step_time_limit_ms, threads, isolation, memory_limit_mb, kill_grace_s, max_runs, "
             "warmup, save_solutions, "
-            "planners");
+            "planners, lifelong");
 }
 
 TEST(SweepConfig, UnknownKeyInPlannerEntry) {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "mapfbench/harness/lifelong_spec.hpp"
 #include "mapfbench/instance.hpp"
 #include "mapfbench/json.hpp"
 #include "mapfbench/planner.hpp"
@@ -39,6 +40,10 @@ struct RunSpec {
   std::optional<double> step_time_limit_ms;
   std::optional<std::string> matched_run_id;  // set when refine_budget_s came from another run
   std::string budget_match;                   // the matched label ("" when none), for run_id
+  // Set for a lifelong MAPF run (harness/lifelong_run.hpp): run_one then simulates it, and the
+  // scenario and agent count above are unused (the problem, or map_path with the generator,
+  // gives the instance).
+  std::optional<LifelongSpec> lifelong;
   // Solve once untimed first, with a planner of its own, so the timed run finds the process as
   // a run of this instance leaves it (faulted-in memory, started threads); see warm_up_run.
   bool warm_up = false;
@@ -69,7 +74,8 @@ struct RunOutcome {
 
 // Runs `spec`. Bad input (files, parameters) throws Error; everything after the instance is
 // loaded (planner exceptions, invalid solutions, timeouts) is recorded in the result instead.
-// `instance` may be given to reuse an already loaded instance.
+// `instance` may be given to reuse an already loaded instance. A lifelong spec is run by
+// run_lifelong (its record only; `instance` is unused).
 RunOutcome run_one(const RunSpec& spec, std::shared_ptr<const Instance> instance = nullptr);
 
 // The untimed warm-up of a run: a planner of its own solves `instance` under the run's threads
@@ -91,6 +97,8 @@ Json error_record(const RunSpec& spec, const std::string& run_id, const std::str
 const char* git_revision();
 std::string host_name();
 const char* build_type();
+// The threads an arena of `threads` can actually get (the record's `threads_used`).
+int threads_used(int threads);
 
 // The benchmark data folder: $MAPF_BENCH_DIR, else ../shared/mapf-bench relative to the source
 // tree or the working directory when it exists; "" when none is found.
