@@ -54,6 +54,28 @@ TEST(ReservationTables, BeyondTheHorizonNothingIsKnown) {
   EXPECT_FALSE(window.path_allowed(std::vector<int32_t>{5, 4, 3, 3}));
 }
 
+TEST(ReservationTables, ARemovedHorizonPathFreesOnlyItsOwnCells) {
+  kernels::HorizonReservationTable window;
+  window.reset(3, 2);
+  window.add(0, kWalk);
+  window.add(1, std::vector<int32_t>{5, 4, 4, 4});
+  window.remove(0, kWalk);
+  EXPECT_EQ(window.occupant(3, 3), kernels::kNoAgent);
+  EXPECT_TRUE(window.move_allowed(2, 3, 2));   // agent 0 held 3 at offset 2
+  EXPECT_FALSE(window.move_allowed(3, 4, 2));  // agent 1 still holds 4 at offset 2
+  EXPECT_EQ(window.occupant(4, 2), 1);         // the other agent's cells stay reserved
+  // Removing a path the agent does not hold leaves the holder's reservation alone.
+  window.remove(0, std::vector<int32_t>{5, 4, 4, 4});
+  EXPECT_EQ(window.occupant(4, 3), 1);
+  // A freed slot can be taken again, by anyone, and then blocks as before.
+  window.add(2, kWalk);
+  EXPECT_EQ(window.occupant(2, 1), 2);
+  EXPECT_FALSE(window.move_allowed(2, 1, 1));  // swap with agent 2
+  window.remove(2, kWalk);
+  window.add(0, kWalk);
+  EXPECT_EQ(window.occupant(3, 2), 0);
+}
+
 TEST(ReservationTables, AnArrivedAgentStaysParkedForever) {
   const auto grid = testing::grid_from_rows({"......"});
   std::vector<Path> paths = {Path{1, 2, 3}, Path{5, 4, 4, 4}};

@@ -28,6 +28,11 @@ class HorizonReservationTable {
   void add(int agent, std::span<const int32_t> path) {
     for (int k = 0; k <= horizon_; ++k) hash_.insert(path[size_t(k)], k, agent);
   }
+  // Releases what add(agent, path) reserved (a refiner re-planning an agent around the rest).
+  void remove(int agent, std::span<const int32_t> path) {
+    for (int k = 0; k <= horizon_; ++k)
+      if (hash_.get(path[size_t(k)], k) == agent) hash_.erase(path[size_t(k)], k);
+  }
   // The agent holding `cell` at offset k, or kNoAgent.
   int32_t occupant(int32_t cell, int k) const { return hash_.get(cell, k); }
   bool holds(int32_t agent, int32_t cell, int k) const { return hash_.get(cell, k) == agent; }

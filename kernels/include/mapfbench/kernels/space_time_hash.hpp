@@ -44,20 +44,40 @@ class SpaceTimeHash {
       i = (i + 1) & mask_;
     }
   }
-  // Inserts if absent; returns the previous occupant (kNone if it was free).
+  // Inserts if absent (or erased); returns the previous occupant (kNone if it was free).
   int32_t insert(int32_t cell, int k, int32_t agent) {
     if ((used_.size() + 1) * 2 > keys_.size()) grow();
     const int64_t key = int64_t(cell) * width_ + k;
     uint32_t i = hash(key) & mask_;
     while (true) {
       const int64_t kk = keys_[i];
-      if (kk == key) return vals_[i];
+      if (kk == key) {
+        if (vals_[i] != kNone) return vals_[i];
+        vals_[i] = agent;  // an erased entry is free again
+        return kNone;
+      }
       if (kk < 0) {
         keys_[i] = key;
         vals_[i] = agent;
         used_.push_back(i);
         return kNone;
       }
+      i = (i + 1) & mask_;
+    }
+  }
+
+  // Frees (cell, k). The key stays as a tombstone (its probe chain must not break); get() then
+  // answers kNone, and insert() takes the slot again.
+  void erase(int32_t cell, int k) {
+    const int64_t key = int64_t(cell) * width_ + k;
+    uint32_t i = hash(key) & mask_;
+    while (true) {
+      const int64_t kk = keys_[i];
+      if (kk == key) {
+        vals_[i] = kNone;
+        return;
+      }
+      if (kk < 0) return;
       i = (i + 1) & mask_;
     }
   }
