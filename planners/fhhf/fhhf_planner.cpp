@@ -62,6 +62,9 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
                                                "stage 4: group replanner around committed agents");
   congestion_ = make_component<CongestionModule>(params, ctx, "enlarge",
                                                  "stage 5: what to do with a group that failed");
+  refiner_ = make_component<PlanRefiner>(
+      params, ctx, "none",
+      "after stage 5: refinement of the joint H-step plan in the step's budget");
 }
 
 Capabilities FhhfPlanner::capabilities() const {
@@ -93,6 +96,7 @@ void FhhfPlanner::reset(const Instance& instance) {
   totals_ = Totals{};
   individual_->begin_run(n, horizon_);
   replanner_->begin_run(n, horizon_);
+  refiner_->begin_run(n, horizon_);
 }
 
 StageContext FhhfPlanner::context() {
@@ -125,7 +129,7 @@ bool FhhfPlanner::fits_committed(std::span<const int> group) const {
 }
 
 // One timestep: the paper's stages ① to ⑥ in order, each timed for the statistics.
-const Config& FhhfPlanner::step(const Budget& /*budget*/) {
+const Config& FhhfPlanner::step(const Budget& budget) {
   std::array<double, kNumStages> ms{};
   auto t0 = Clock::now();
   priorities_.advance(current_, goals_);
@@ -140,6 +144,8 @@ const Config& FhhfPlanner::step(const Budget& /*budget*/) {
   ms[kResolve] = ms_since(t0);
   const bool gave_up = !relieve_congestion(ctx);  // ⑤
   ms[kCongestion] = ms_since(t0);
+  if (!gave_up) refine_plans(ctx, budget);
+  ms[kRefine] = ms_since(t0);
   execute_first_step(gave_up);  // ⑥
   ms[kMerge] = ms_since(t0);
   record_stage_times(ms);
@@ -265,6 +271,13 @@ bool FhhfPlanner::relieve_congestion(const StageContext& ctx) {
   return true;
 }
 
+// After ⑤, not in the paper: the refiner improves the joint plan of a step whose every agent is
+// committed (the plans stay mutually conflict-free, so the committed table is not needed again).
+void FhhfPlanner::refine_plans(const StageContext& ctx, const Budget& budget) {
+  if (std::all_of(committed_.begin(), committed_.end(), [](uint8_t c) { return c != 0; }))
+    refiner_->refine(ctx, paths_, budget);
+}
+
 // ⑥ Merge and execute the first step only.
 void FhhfPlanner::execute_first_step(bool fallback) {
   if (fallback || !merge_first_step()) fallback_step();
@@ -344,7 +357,7 @@ Json FhhfPlanner::stats() const {
   const double steps = double(std::max<int64_t>(1, totals_.steps));
   const double n = double(std::max<size_t>(1, current_.size()));
   static constexpr std::array<const char*, kNumStages> kNames = {
-      "individual", "detect", "group", "resolve", "congestion", "merge"};
+      "individual", "detect", "group", "resolve", "congestion", "refine", "merge"};
   Json stage_mean = Json::object(), stage_max = Json::object();
   for (int s = 0; s < kNumStages; ++s) {
     stage_mean[kNames[size_t(s)]] = totals_.stage_ms[size_t(s)] / steps;
@@ -364,11 +377,18 @@ Json FhhfPlanner::stats() const {
   j["fallbacks"] = totals_.fallbacks;
   j["stage_ms_mean"] = stage_mean;
   j["stage_ms_max"] = stage_max;
+  j["refiner"] = refiner_->stats();
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;
   return j;
 }
 
 MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf",
                    "FHHF: online finite-horizon hierarchical factorization (Li et al.)")
+
+// The strongest configuration measured (docs/quality.md): the paper's stages plus windowed LNS
+// refinement of every step's joint plan. Same class, other defaults; `fhhf` stays the paper's.
+MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf_plus",
+                   "FHHF with windowed LNS refinement of each step's plan",
+                   {"refiner", "window_lns"})
 
 }  // namespace mapfbench::fhhf

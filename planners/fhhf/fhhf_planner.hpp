@@ -21,6 +21,7 @@
 #include "planners/fhhf/distance_oracle.hpp"
 #include "planners/fhhf/grouper.hpp"
 #include "planners/fhhf/individual_planner.hpp"
+#include "planners/fhhf/plan_refiner.hpp"
 
 namespace mapfbench::fhhf {
 
@@ -39,17 +40,18 @@ class FhhfPlanner final : public OnlinePlanner {
   int horizon() const { return horizon_; }
 
  private:
-  enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kMerge, kNumStages };
+  enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kRefine, kMerge, kNumStages };
 
   StageContext context();
   // The stages of one step, in the paper's order.
-  void plan_individually(const StageContext& ctx);        // ①
-  void commit_conflict_free(const StageContext& ctx);     // ②
-  void replan_around_committed(const StageContext& ctx);  // ②, one round
-  void group_conflicting(const StageContext& ctx);        // ③
-  void resolve_groups(const StageContext& ctx);           // ④
-  bool relieve_congestion(const StageContext& ctx);       // ⑤; false: gave up
-  void execute_first_step(bool fallback);                 // ⑥
+  void plan_individually(const StageContext& ctx);                   // ①
+  void commit_conflict_free(const StageContext& ctx);                // ②
+  void replan_around_committed(const StageContext& ctx);             // ②, one round
+  void group_conflicting(const StageContext& ctx);                   // ③
+  void resolve_groups(const StageContext& ctx);                      // ④
+  bool relieve_congestion(const StageContext& ctx);                  // ⑤; false: gave up
+  void refine_plans(const StageContext& ctx, const Budget& budget);  // after ⑤ (not the paper's)
+  void execute_first_step(bool fallback);                            // ⑥
   void record_stage_times(const std::array<double, kNumStages>& ms);
 
   void commit(int agent);
@@ -74,6 +76,7 @@ class FhhfPlanner final : public OnlinePlanner {
   std::unique_ptr<Grouper> grouper_;
   std::unique_ptr<ConflictResolver> resolver_;
   std::unique_ptr<CongestionModule> congestion_;
+  std::unique_ptr<PlanRefiner> refiner_;  // `none` in the paper's configuration
 
   // Run state, between reset() and the end of the run.
   std::shared_ptr<const Grid> grid_;

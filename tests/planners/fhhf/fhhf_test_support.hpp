@@ -16,14 +16,16 @@ namespace mapfbench::fhhf::testing {
 
 using Sets = std::vector<std::pair<std::string, std::string>>;
 
-inline std::unique_ptr<OnlinePlanner> make_fhhf(const Sets& sets, uint64_t seed = 0) {
+// `name`: fhhf or another registered name of the same planner (fhhf_plus).
+inline std::unique_ptr<OnlinePlanner> make_fhhf(const Sets& sets, uint64_t seed = 0,
+                                                const std::string& name = "fhhf") {
   Params p;
   for (const auto& [k, v] : sets) p.set(k, v);
   Context ctx{seed, 1};
-  auto planner = Registry<Planner>::instance().create("fhhf", p, ctx);
+  auto planner = Registry<Planner>::instance().create(name, p, ctx);
   p.finish();
   auto* online = dynamic_cast<OnlinePlanner*>(planner.get());
-  if (online == nullptr) throw Error("fhhf is not an OnlinePlanner");
+  if (online == nullptr) throw Error(name + " is not an OnlinePlanner");
   planner.release();
   return std::unique_ptr<OnlinePlanner>(online);
 }
@@ -34,8 +36,8 @@ struct Outcome {
 };
 
 inline Outcome run_fhhf(const Instance& inst, const Sets& sets, uint64_t seed = 0,
-                        Budget budget = Budget::seconds(60)) {
-  auto planner = make_fhhf(sets, seed);
+                        Budget budget = Budget::seconds(60), const std::string& name = "fhhf") {
+  auto planner = make_fhhf(sets, seed, name);
   Observer obs;
   Outcome out;
   out.result = planner->solve(inst, budget, obs);

@@ -1,0 +1,206 @@
+// FHHF refinement stage `window_lns`: large neighbourhood search over the joint H-step plan
+// (after Li et al., "MAPF-LNS2" / "Anytime Multi-Agent Path Finding via LNS", here inside the
+// planning window). Each iteration takes a delayed agent and the agents whose plans lie on its
+// unobstructed way, replans them one by one with the kernels' space-time window A* around all
+// the others, and keeps the new plans only when their summed window cost drops.
+//
+// Window cost of a plan: one per step except waiting on the goal, plus the goal distance of the
+// cell at offset H (exactly what the window A* minimises), so the cost of the whole joint plan
+// never rises. Deterministic: iterations and node caps are counted, the choices come from
+// counter_hash(seed, t, iteration); the deadline only cuts a step short (and is reported).
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "mapfbench/kernels/horizon_reservation_table.hpp"
+#include "mapfbench/kernels/space_time_astar.hpp"
+#include "mapfbench/registry.hpp"
+#include "mapfbench/rng.hpp"
+#include "planners/fhhf/plan_refiner.hpp"
+#include "planners/fhhf/spacetime_obstacles.hpp"
+
+namespace mapfbench::fhhf {
+namespace {
+
+class WindowLns final : public PlanRefiner {
+ public:
+  WindowLns(Params& params, const Context& /*ctx*/)
+      : iterations_(params.get<int>("iterations", 32,
+                                    "neighbourhoods tried per step (the deterministic budget)",
+                                    at_least(0))),
+        neighborhood_(params.get<int>("neighborhood", 6,
+                                      "agents replanned together in one iteration", at_least(1))),
+        max_expansions_(params.get<int>("max_expansions", 2000,
+                                        "node cap of each window search; beyond it the "
+                                        "iteration is abandoned",
+                                        at_least(1))) {}
+
+  void begin_run(int agents, int horizon) override {
+    table_.reset(horizon, size_t(agents));
+    cost_.assign(size_t(agents), 0);
+    delay_.assign(size_t(agents), 0);
+    in_set_.assign(size_t(agents), 0);
+    saved_.assign(size_t(neighborhood_) * size_t(horizon + 1), 0);
+    totals_ = Totals{};
+  }
+
+  void refine(const StageContext& ctx, PathTable& paths, const Budget& budget) override {
+    const auto t0 = Clock::now();
+    ++totals_.calls;
+    const int n = paths.agents();
+    table_.clear();
+    int64_t delayed = 0;
+    for (int a = 0; a < n; ++a) {
+      table_.add(a, paths.row(a));
+      cost_[size_t(a)] = window_cost(ctx, a, paths.row(a));
+      delay_[size_t(a)] = cost_[size_t(a)] - ctx.dist->get(a, ctx.current[size_t(a)]);
+      delayed += delay_[size_t(a)];
+    }
+    for (int it = 0; it < iterations_ && delayed > 0; ++it) {
+      if (budget.expired()) {
+        ++totals_.deadline_hits;
+        break;
+      }
+      ++totals_.iterations;
+      const uint64_t r =
+          counter_hash(ctx.seed, 0, uint64_t(ctx.t), RngPurpose::refine, uint64_t(it));
+      const int seed_agent = pick_delayed(r % uint64_t(delayed));
+      collect_neighbourhood(ctx, seed_agent, r);
+      const int64_t gain = try_replan(ctx, paths);
+      delayed -= gain;
+      totals_.gain += gain;
+    }
+    totals_.ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  }
+
+  Json stats() const override {
+    Json j = Json::object();
+    j["calls"] = totals_.calls;
+    j["iterations"] = totals_.iterations;
+    j["improved"] = totals_.improved;
+    j["window_cost_gain"] = totals_.gain;
+    j["abandoned"] = totals_.abandoned;
+    j["deadline_hits"] = totals_.deadline_hits;
+    j["ms_mean"] = totals_.ms / double(std::max<int64_t>(1, totals_.calls));
+    return j;
+  }
+
+ private:
+  static int64_t window_cost(const StageContext& ctx, int a, std::span<const int32_t> row) {
+    const int32_t g = ctx.goals[size_t(a)];
+    int64_t c = 0;
+    for (int k = 0; k < ctx.horizon; ++k)
+      if (!(row[size_t(k)] == g && row[size_t(k + 1)] == g)) ++c;
+    return c + ctx.dist->get(a, row[size_t(ctx.horizon)]);
+  }
+
+  // The agent whose delay interval contains `x` (agents in id order): a pick weighted by delay.
+  int pick_delayed(uint64_t x) const {
+    int64_t acc = 0;
+    for (size_t a = 0; a < delay_.size(); ++a) {
+      acc += delay_[a];
+      if (uint64_t(acc) > x) return int(a);
+    }
+    return int(delay_.size()) - 1;
+  }
+
+  // The seed agent, then the agents holding the cells of its unobstructed greedy way (at the
+  // offset it would pass, or one before: the blockers and the ones it would swap with), in
+  // offset order, up to the neighbourhood size; the replanning order is then shuffled.
+  void collect_neighbourhood(const StageContext& ctx, int seed_agent, uint64_t r) {
+    set_.clear();
+    set_.push_back(seed_agent);
+    in_set_[size_t(seed_agent)] = 1;
+    auto h = [&](int32_t c) { return ctx.dist->get(seed_agent, c); };
+    int32_t c = ctx.current[size_t(seed_agent)];
+    for (int k = 1; k <= ctx.horizon && int(set_.size()) < neighborhood_; ++k) {
+      int32_t best = c;
+      for (int32_t nb : ctx.grid->neighbors(c))
+        if (h(nb) < h(best)) best = nb;
+      c = best;
+      for (int dk : {0, -1}) {
+        const int32_t o = table_.occupant(c, k + dk);
+        if (o != kernels::kNoAgent && !in_set_[size_t(o)] && int(set_.size()) < neighborhood_) {
+          set_.push_back(o);
+          in_set_[size_t(o)] = 1;
+        }
+      }
+    }
+    for (int a : set_) in_set_[size_t(a)] = 0;
+    SplitMix64 rng(r);
+    for (size_t i = set_.size(); i > 1; --i) std::swap(set_[i - 1], set_[rng.next() % i]);
+  }
+
+  // Replans set_ in order around everyone else; keeps the result if the summed window cost of
+  // set_ drops, else restores the old plans. Returns the drop (0 when restored).
+  int64_t try_replan(const StageContext& ctx, PathTable& paths) {
+    const size_t w = size_t(ctx.horizon) + 1;
+    int64_t before = 0;
+    for (size_t i = 0; i < set_.size(); ++i) {
+      const int a = set_[i];
+      const auto row = paths.row(a);
+      std::copy(row.begin(), row.end(), saved_.begin() + std::ptrdiff_t(i * w));
+      before += cost_[size_t(a)];
+      table_.remove(a, row);
+    }
+    const SpaceTimeObstacles obstacles(&table_);
+    size_t planned = 0;
+    int64_t after = 0;
+    for (; planned < set_.size(); ++planned) {
+      const int a = set_[planned];
+      kernels::WindowQuery q;
+      q.agent = a;
+      q.start = ctx.current[size_t(a)];
+      q.goal = ctx.goals[size_t(a)];
+      q.horizon = ctx.horizon;
+      q.t = ctx.t;
+      q.seed = ctx.seed;
+      q.max_expansions = max_expansions_;
+      auto h = [&](int32_t cell) { return ctx.dist->get(a, cell); };
+      if (!astar_.plan_window(*ctx.grid, q, h, obstacles, paths.row(a))) break;
+      table_.add(a, paths.row(a));
+      after += window_cost(ctx, a, paths.row(a));
+    }
+    const bool complete = planned == set_.size();
+    if (complete && after < before) {
+      for (int a : set_) {
+        const int64_t c = window_cost(ctx, a, paths.row(a));
+        delay_[size_t(a)] -= cost_[size_t(a)] - c;
+        cost_[size_t(a)] = c;
+      }
+      ++totals_.improved;
+      return before - after;
+    }
+    if (!complete) ++totals_.abandoned;
+    for (size_t i = 0; i < planned; ++i) table_.remove(set_[i], paths.row(set_[i]));
+    for (size_t i = 0; i < set_.size(); ++i) {
+      const auto row = paths.row(set_[i]);
+      std::copy(saved_.begin() + std::ptrdiff_t(i * w),
+                saved_.begin() + std::ptrdiff_t((i + 1) * w), row.begin());
+      table_.add(set_[i], row);
+    }
+    return 0;
+  }
+
+  int iterations_;
+  int neighborhood_;
+  int max_expansions_;
+  kernels::SpaceTimeAstar astar_;
+  kernels::HorizonReservationTable table_;  // every agent's current plan
+  std::vector<int64_t> cost_, delay_;       // window cost, and its excess over the distance
+  std::vector<uint8_t> in_set_;
+  std::vector<int> set_;
+  std::vector<int32_t> saved_;  // set_'s plans before the iteration
+  struct Totals {
+    int64_t calls = 0, iterations = 0, improved = 0, gain = 0, abandoned = 0, deadline_hits = 0;
+    double ms = 0;
+  } totals_;
+};
+
+}  // namespace
+
+MAPFBENCH_REGISTER(PlanRefiner, WindowLns, "window_lns",
+                   "windowed LNS: delayed agents and their blockers replanned with space-time "
+                   "A*, kept when the window cost drops")
+
+}  // namespace mapfbench::fhhf
