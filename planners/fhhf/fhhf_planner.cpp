@@ -385,10 +385,11 @@ Json FhhfPlanner::stats() const {
 MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf",
                    "FHHF: online finite-horizon hierarchical factorization (Li et al.)")
 
-// The strongest configuration measured (docs/quality.md): the paper's stages plus windowed LNS
-// refinement of every step's joint plan. Same class, other defaults; `fhhf` stays the paper's.
+// The strongest configuration measured (docs/quality.md): a 20-step horizon, prioritized
+// space-time A* as the group resolver and windowed LNS refinement of every step's joint plan.
+// Same class, other defaults; `fhhf` stays the paper's.
 MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf_plus",
-                   "FHHF with windowed LNS refinement of each step's plan",
-                   {"refiner", "window_lns"})
+                   "FHHF, H = 20, prioritized group resolver, windowed LNS refinement",
+                   {"horizon", "20"}, {"resolver", "prioritized"}, {"refiner", "window_lns"})
 
 }  // namespace mapfbench::fhhf

@@ -5,9 +5,15 @@
 // the others, and keeps the new plans only when their summed window cost drops.
 //
 // Window cost of a plan: one per step except waiting on the goal, plus the goal distance of the
-// cell at offset H (exactly what the window A* minimises), so the cost of the whole joint plan
-// never rises. Deterministic: iterations and node caps are counted, the choices come from
-// counter_hash(seed, t, iteration); the deadline only cuts a step short (and is reported).
+// cell at offset H (exactly what the window A* minimises). A new set of plans is kept when its
+// summed window cost does not rise and its cost with departures charged drops: an agent resting on
+// its goal whose plan leaves it is charged the time it has rested there, because leaving resets
+// its arrival (measured: such departures were 40 % of fhhf's delay on the crowded warehouse). The
+// summed window cost may then rise, but only if every agent of the set that got closer to its goal
+// still does: keeping a resting agent home at the price of others' progress would undo the
+// congestion module's release and stall the run. Counting departures, the cost never rises.
+// Deterministic: iterations and node caps are counted, the choices come from counter_hash(seed, t,
+// iteration); the deadline only cuts a step short (and is reported).
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -38,8 +44,10 @@ class WindowLns final : public PlanRefiner {
   void begin_run(int agents, int horizon) override {
     table_.reset(horizon, size_t(agents));
     cost_.assign(size_t(agents), 0);
+    leave_.assign(size_t(agents), 0);
     delay_.assign(size_t(agents), 0);
     in_set_.assign(size_t(agents), 0);
+    resting_since_.assign(size_t(agents), -1);
     saved_.assign(size_t(neighborhood_) * size_t(horizon + 1), 0);
     totals_ = Totals{};
   }
@@ -49,11 +57,20 @@ class WindowLns final : public PlanRefiner {
     ++totals_.calls;
     const int n = paths.agents();
     table_.clear();
+    for (int a = 0; a < n; ++a) {
+      int& since = resting_since_[size_t(a)];
+      if (ctx.current[size_t(a)] != ctx.goals[size_t(a)])
+        since = -1;
+      else if (since < 0)
+        since = ctx.t;
+    }
     int64_t delayed = 0;
     for (int a = 0; a < n; ++a) {
       table_.add(a, paths.row(a));
       cost_[size_t(a)] = window_cost(ctx, a, paths.row(a));
-      delay_[size_t(a)] = cost_[size_t(a)] - ctx.dist->get(a, ctx.current[size_t(a)]);
+      leave_[size_t(a)] = leave_cost(ctx, a, paths.row(a));
+      delay_[size_t(a)] =
+          cost_[size_t(a)] + leave_[size_t(a)] - ctx.dist->get(a, ctx.current[size_t(a)]);
       delayed += delay_[size_t(a)];
     }
     for (int it = 0; it < iterations_ && delayed > 0; ++it) {
@@ -66,9 +83,7 @@ class WindowLns final : public PlanRefiner {
           counter_hash(ctx.seed, 0, uint64_t(ctx.t), RngPurpose::refine, uint64_t(it));
       const int seed_agent = pick_delayed(r % uint64_t(delayed));
       collect_neighbourhood(ctx, seed_agent, r);
-      const int64_t gain = try_replan(ctx, paths);
-      delayed -= gain;
-      totals_.gain += gain;
+      delayed -= try_replan(ctx, paths);
     }
     totals_.ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   }
@@ -79,6 +94,7 @@ class WindowLns final : public PlanRefiner {
     j["iterations"] = totals_.iterations;
     j["improved"] = totals_.improved;
     j["window_cost_gain"] = totals_.gain;
+    j["departure_charge_gain"] = totals_.leave_gain;
     j["abandoned"] = totals_.abandoned;
     j["deadline_hits"] = totals_.deadline_hits;
     j["ms_mean"] = totals_.ms / double(std::max<int64_t>(1, totals_.calls));
@@ -94,6 +110,31 @@ class WindowLns final : public PlanRefiner {
     return c + ctx.dist->get(a, row[size_t(ctx.horizon)]);
   }
 
+  static bool progresses(const StageContext& ctx, int a, std::span<const int32_t> row) {
+    const int32_t end = ctx.dist->get(a, row[size_t(ctx.horizon)]);
+    return end == 0 || end < ctx.dist->get(a, row[0]);
+  }
+
+  // Whether every agent of set_ whose saved plan progressed progresses in its new plan too.
+  bool keeps_progress(const StageContext& ctx, const PathTable& paths, size_t w) const {
+    for (size_t i = 0; i < set_.size(); ++i) {
+      const std::span<const int32_t> old(saved_.data() + i * w, w);
+      if (progresses(ctx, set_[i], old) && !progresses(ctx, set_[i], paths.row(set_[i])))
+        return false;
+    }
+    return true;
+  }
+
+  // The rest time lost if `row` takes the agent off the goal it rests on (0 otherwise).
+  int64_t leave_cost(const StageContext& ctx, int a, std::span<const int32_t> row) const {
+    const int since = resting_since_[size_t(a)];
+    if (since < 0) return 0;
+    const int32_t g = ctx.goals[size_t(a)];
+    for (int k = 1; k <= ctx.horizon; ++k)
+      if (row[size_t(k)] != g) return ctx.t - since;
+    return 0;
+  }
+
   // The agent whose delay interval contains `x` (agents in id order): a pick weighted by delay.
   int pick_delayed(uint64_t x) const {
     int64_t acc = 0;
@@ -106,7 +147,7 @@ class WindowLns final : public PlanRefiner {
 
   // The seed agent, then the agents holding the cells of its unobstructed greedy way (at the
   // offset it would pass, or one before: the blockers and the ones it would swap with), in
-  // offset order, up to the neighbourhood size; the replanning order is then shuffled.
+  // offset order, up to the neighbourhood size. For an agent on its goal the way is to stay.
   void collect_neighbourhood(const StageContext& ctx, int seed_agent, uint64_t r) {
     set_.clear();
     set_.push_back(seed_agent);
@@ -127,25 +168,28 @@ class WindowLns final : public PlanRefiner {
       }
     }
     for (int a : set_) in_set_[size_t(a)] = 0;
+    // The seed agent is replanned first (it is the one to improve), the others in random order.
     SplitMix64 rng(r);
-    for (size_t i = set_.size(); i > 1; --i) std::swap(set_[i - 1], set_[rng.next() % i]);
+    for (size_t i = set_.size(); i > 2; --i) std::swap(set_[i - 1], set_[1 + rng.next() % (i - 1)]);
   }
 
-  // Replans set_ in order around everyone else; keeps the result if the summed window cost of
-  // set_ drops, else restores the old plans. Returns the drop (0 when restored).
+  // Replans set_ in order around everyone else; keeps the result if set_'s summed window cost
+  // does not rise and its cost with departures drops, else restores the old plans. Returns the
+  // drop of the latter (0 when restored).
   int64_t try_replan(const StageContext& ctx, PathTable& paths) {
     const size_t w = size_t(ctx.horizon) + 1;
-    int64_t before = 0;
+    int64_t before = 0, before_leave = 0;
     for (size_t i = 0; i < set_.size(); ++i) {
       const int a = set_[i];
       const auto row = paths.row(a);
       std::copy(row.begin(), row.end(), saved_.begin() + std::ptrdiff_t(i * w));
       before += cost_[size_t(a)];
+      before_leave += leave_[size_t(a)];
       table_.remove(a, row);
     }
     const SpaceTimeObstacles obstacles(&table_);
     size_t planned = 0;
-    int64_t after = 0;
+    int64_t after = 0, after_leave = 0;
     for (; planned < set_.size(); ++planned) {
       const int a = set_[planned];
       kernels::WindowQuery q;
@@ -160,16 +204,27 @@ class WindowLns final : public PlanRefiner {
       if (!astar_.plan_window(*ctx.grid, q, h, obstacles, paths.row(a))) break;
       table_.add(a, paths.row(a));
       after += window_cost(ctx, a, paths.row(a));
+      after_leave += leave_cost(ctx, a, paths.row(a));
     }
     const bool complete = planned == set_.size();
-    if (complete && after < before) {
+    // Fewer departures may cost window cost, but only while nobody who got closer to the goal
+    // before stops doing so (a resting agent kept home at the price of someone's progress is
+    // how a window refiner stalls a run).
+    const bool better = after < before ? after + after_leave <= before + before_leave
+                                       : after + after_leave < before + before_leave &&
+                                             keeps_progress(ctx, paths, w);
+    if (complete && better) {
       for (int a : set_) {
         const int64_t c = window_cost(ctx, a, paths.row(a));
-        delay_[size_t(a)] -= cost_[size_t(a)] - c;
+        const int64_t l = leave_cost(ctx, a, paths.row(a));
+        delay_[size_t(a)] -= cost_[size_t(a)] + leave_[size_t(a)] - c - l;
         cost_[size_t(a)] = c;
+        leave_[size_t(a)] = l;
       }
       ++totals_.improved;
-      return before - after;
+      totals_.gain += before - after;
+      totals_.leave_gain += before_leave - after_leave;
+      return before + before_leave - after - after_leave;
     }
     if (!complete) ++totals_.abandoned;
     for (size_t i = 0; i < planned; ++i) table_.remove(set_[i], paths.row(set_[i]));
@@ -187,12 +242,15 @@ class WindowLns final : public PlanRefiner {
   int max_expansions_;
   kernels::SpaceTimeAstar astar_;
   kernels::HorizonReservationTable table_;  // every agent's current plan
-  std::vector<int64_t> cost_, delay_;       // window cost, and its excess over the distance
+  // Window cost, departure charge, and their sum's excess over the goal distance (the pick weight).
+  std::vector<int64_t> cost_, leave_, delay_;
   std::vector<uint8_t> in_set_;
+  std::vector<int> resting_since_;  // the step since which an agent is on its goal, or -1
   std::vector<int> set_;
   std::vector<int32_t> saved_;  // set_'s plans before the iteration
   struct Totals {
-    int64_t calls = 0, iterations = 0, improved = 0, gain = 0, abandoned = 0, deadline_hits = 0;
+    int64_t calls = 0, iterations = 0, improved = 0, gain = 0, leave_gain = 0, abandoned = 0,
+            deadline_hits = 0;
     double ms = 0;
   } totals_;
 };
