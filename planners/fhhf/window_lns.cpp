@@ -6,12 +6,13 @@
 //
 // Window cost of a plan: one per step except waiting on the goal, plus the goal distance of the
 // cell at offset H (exactly what the window A* minimises). A new set of plans is kept when its
-// summed window cost does not rise and its cost with departures charged drops: an agent resting on
-// its goal whose plan leaves it is charged the time it has rested there, because leaving resets
-// its arrival (measured: such departures were 40 % of fhhf's delay on the crowded warehouse). The
-// summed window cost may then rise, but only if every agent of the set that got closer to its goal
-// still does: keeping a resting agent home at the price of others' progress would undo the
-// congestion module's release and stall the run. Counting departures, the cost never rises.
+// summed window cost drops, every agent of the set that got closer to its goal still does, and no
+// departure from a goal outweighs the gain: an agent resting on its goal whose plan leaves it is
+// charged the time it has rested there, because leaving resets its arrival (measured: such
+// departures were 40 % of fhhf's delay on the crowded warehouse). The progress rule is FHHF's
+// own (a group must get closer): without it the refiner put agents that the congestion module had
+// released back on their goals, step after step, in front of the agents they had been released
+// for, until the step limit. The summed window cost of the joint plan never rises.
 // Deterministic: iterations and node caps are counted, the choices come from counter_hash(seed, t,
 // iteration); the deadline only cuts a step short (and is reported).
 #include <algorithm>
@@ -115,7 +116,9 @@ class WindowLns final : public PlanRefiner {
     return end == 0 || end < ctx.dist->get(a, row[0]);
   }
 
-  // Whether every agent of set_ whose saved plan progressed progresses in its new plan too.
+  // Whether every agent of set_ whose saved plan got it closer to its goal (or home) still does:
+  // the stages before require that progress of every group, and a refiner that trades it for
+  // window cost can stall the run (see the file comment).
   bool keeps_progress(const StageContext& ctx, const PathTable& paths, size_t w) const {
     for (size_t i = 0; i < set_.size(); ++i) {
       const std::span<const int32_t> old(saved_.data() + i * w, w);
@@ -174,8 +177,8 @@ class WindowLns final : public PlanRefiner {
   }
 
   // Replans set_ in order around everyone else; keeps the result if set_'s summed window cost
-  // does not rise and its cost with departures drops, else restores the old plans. Returns the
-  // drop of the latter (0 when restored).
+  // drops and its cost with departures charged does not rise, else restores the old plans.
+  // Returns the drop of the latter (0 when restored).
   int64_t try_replan(const StageContext& ctx, PathTable& paths) {
     const size_t w = size_t(ctx.horizon) + 1;
     int64_t before = 0, before_leave = 0;
@@ -207,12 +210,8 @@ class WindowLns final : public PlanRefiner {
       after_leave += leave_cost(ctx, a, paths.row(a));
     }
     const bool complete = planned == set_.size();
-    // Fewer departures may cost window cost, but only while nobody who got closer to the goal
-    // before stops doing so (a resting agent kept home at the price of someone's progress is
-    // how a window refiner stalls a run).
-    const bool better = after < before ? after + after_leave <= before + before_leave
-                                       : after + after_leave < before + before_leave &&
-                                             keeps_progress(ctx, paths, w);
+    const bool better = after < before && after + after_leave <= before + before_leave &&
+                        keeps_progress(ctx, paths, w);
     if (complete && better) {
       for (int a : set_) {
         const int64_t c = window_cost(ctx, a, paths.row(a));

@@ -95,16 +95,8 @@ TEST(WindowLns, NeverRaisesTheCostOfAnOptimalOrCrowdedPlan) {
   refiner->begin_run(1, 5);
   refiner->refine(w.ctx, w.paths, Budget::unlimited());
   EXPECT_TRUE(std::equal(best.begin(), best.end(), w.paths.row(0).begin()));
-  // Crowded random windows refined repeatedly: the cost is monotone from call to call. (On an
-  // instance where nobody starts on its goal: a departure avoided may be paid with window cost.)
-  auto nobody_home = [](const Instance& i) {
-    for (int a = 0; a < i.num_agents(); ++a)
-      if (i.starts[size_t(a)] == i.goals[size_t(a)]) return false;
-    return true;
-  };
-  uint64_t seed = 9;
-  while (!nobody_home(random_instance(16, 16, 0.1, 90, seed))) ++seed;
-  Window c(random_instance(16, 16, 0.1, 90, seed), 6);
+  // Crowded random windows refined repeatedly: the cost is monotone from call to call.
+  Window c(random_instance(16, 16, 0.1, 90, 9), 6);
   for (int a = 0; a < c.inst.num_agents(); ++a)
     for (auto& cell : c.paths.row(a)) cell = c.inst.starts[size_t(a)];
   auto r = make_refiner("window_lns", {{"iterations", "5"}, {"neighborhood", "3"}});
@@ -167,6 +159,20 @@ TEST(FhhfPlus, IsFhhfWithTheRefinerAndTheSameAcrossThreadCounts) {
   EXPECT_TRUE(one.solution == two.solution) << "fhhf_plus differs between 1 and 2 threads";
   EXPECT_TRUE(one.solution == named.solution) << "fhhf_plus is not fhhf with its defaults";
   EXPECT_GT(one.stats["refiner"]["improved"].get<int64_t>(), 0);
+}
+
+TEST(FhhfPlus, DoesNotStallWhereKeepingAgentsHomeDid) {
+  // random-64-64-10, scenario 2, N = 500, H = 10: a refiner that kept resting agents on their
+  // goals against the window cost blocked the agents the congestion module had released them
+  // for, until the step limit. Now solved in about 110 steps.
+  const std::string dir = mapfbench::testing::bench_dir_or_empty();
+  if (dir.empty()) GTEST_SKIP() << "benchmark data not found (set MAPF_BENCH_DIR)";
+  const Instance inst = Instance::load(dir + "/maps/random-64-64-10.map",
+                                       dir + "/scen/random-64-64-10-random-2.scen", 500);
+  const auto out = run_fhhf(inst, {{"horizon", "10"}, {"max_steps", "1000"}}, 0,
+                            Budget::seconds(120), "fhhf_plus");
+  ASSERT_EQ(out.result.status, Status::solved) << out.result.message;
+  EXPECT_FALSE(out.violation) << out.violation->message;
 }
 
 }  // namespace

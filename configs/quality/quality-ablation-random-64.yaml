@@ -1,0 +1,20 @@
+# What each of fhhf_plus's departures from the paper's fhhf contributes on random-64-64-10,
+# N = 500:
+# fhhf_plus, then with one of them undone (no refinement, the paper's PIBT resolver, H = 10).
+# Scenarios random-1..3: 3 instances x 4 = 12 runs (fhhf itself: quality-random-64.yaml).
+include: quality-common.yaml
+name: quality-ablation-random-64
+maps: ['${MAPF_BENCH_DIR}/maps/random-64-64-10.map']
+scenarios: {files: '${MAPF_BENCH_DIR}/scen/{map}-random-*.scen', first: 3}
+agents: [500]
+planners:
+  - planner: fhhf_plus
+  - planner: fhhf_plus
+    label: 'fhhf_plus-no_refiner'
+    params: {refiner: none}
+  - planner: fhhf_plus
+    label: 'fhhf_plus-pibt_resolver'
+    params: {resolver: pibt}
+  - planner: fhhf_plus
+    label: 'fhhf_plus-H10'
+    params: {horizon: 10}
