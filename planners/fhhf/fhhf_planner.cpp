@@ -386,10 +386,11 @@ MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf",
                    "FHHF: online finite-horizon hierarchical factorization (Li et al.)")
 
 // The strongest configuration measured (docs/quality.md): a 20-step horizon, prioritized
-// space-time A* as the group resolver and windowed LNS refinement of every step's joint plan.
+// space-time A* as the group resolver (the paper's PIBT where it fails: prioritized alone left
+// dense maps to the fallback for good) and windowed LNS refinement of every step's joint plan.
 // Same class, other defaults; `fhhf` stays the paper's.
 MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf_plus",
-                   "FHHF, H = 20, prioritized group resolver, windowed LNS refinement",
-                   {"horizon", "20"}, {"resolver", "prioritized"}, {"refiner", "window_lns"})
+                   "FHHF, H = 20, prioritized then PIBT group resolver, windowed LNS refinement",
+                   {"horizon", "20"}, {"resolver", "first_then"}, {"refiner", "window_lns"})
 
 }  // namespace mapfbench::fhhf

@@ -27,7 +27,7 @@ TEST(FhhfPlanner, EveryComponentCombinationSolvesASmallInstance) {
   const Instance inst = random_instance(20, 20, 0.1, 25, 5);
   for (const char* individual : {"balanced_greedy", "spacetime_astar"})
     for (const char* grouper : {"reachability", "conflict_components", "single_group"})
-      for (const char* resolver : {"pibt", "prioritized"})
+      for (const char* resolver : {"pibt", "prioritized", "first_then"})
         for (const char* congestion : {"enlarge", "none"}) {
           const Sets sets = {
               {"horizon", "4"},     {"individual", individual}, {"detector", "spatial_hash"},

@@ -153,7 +153,7 @@ TEST(FhhfPlus, IsFhhfWithTheRefinerAndTheSameAcrossThreadCounts) {
   const PlanResult one = solve_in(1, "fhhf_plus", {{"horizon", "10"}});
   const PlanResult two = solve_in(2, "fhhf_plus", {{"horizon", "10"}});
   const PlanResult named = solve_in(
-      2, "fhhf", {{"horizon", "10"}, {"resolver", "prioritized"}, {"refiner", "window_lns"}});
+      2, "fhhf", {{"horizon", "10"}, {"resolver", "first_then"}, {"refiner", "window_lns"}});
   ASSERT_EQ(one.status, Status::solved) << one.message;
   EXPECT_FALSE(validate(inst, one.solution));
   EXPECT_TRUE(one.solution == two.solution) << "fhhf_plus differs between 1 and 2 threads";
