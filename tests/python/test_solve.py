@@ -158,7 +158,7 @@ class Listing(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(mapfbench.catalog(), json.loads(r.stdout))
         names = [p["name"] for p in mapfbench.planners()]
-        self.assertEqual(names, ["fhhf", "lacam", "lacam_star", "pibt"])
+        self.assertEqual(names, ["fhhf", "fhhf_plus", "lacam", "lacam_star", "pibt"])
         pibt = next(p for p in mapfbench.planners() if p["name"] == "pibt")
         self.assertEqual(pibt["params"][0]["key"], "max_steps")
         groupers = [c["name"] for c in mapfbench.components("grouper")]
