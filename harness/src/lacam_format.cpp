@@ -72,6 +72,14 @@ bool parse_config(const std::string& s, const Grid& g, Config& out, std::string&
   return true;
 }
 
+// "12:(..." : a timestep, a colon, and the first tuple.
+bool starts_with_timestep(const std::string& line) {
+  size_t i = line.find_first_not_of(" \t");
+  const size_t digits = i;
+  while (i < line.size() && line[i] >= '0' && line[i] <= '9') ++i;
+  return i != std::string::npos && i > digits && i < line.size() && line[i] == ':';
+}
+
 // A number in any spelling (so the message can say "out of range" rather than "not a number").
 bool looks_numeric(const std::string& s) {
   if (s.empty()) return false;
@@ -145,7 +153,7 @@ LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& so
   LacamResult r;
   std::string line, why;
   LineReader lines(in, source, kMaxLine);
-  bool in_solution = false;
+  bool in_solution = false, seen_key = false;
   // Every number within its range: an out-of-range value is an error, never a wrapped one.
   auto number = [&]<class T>(const std::string& v, const std::string& key,
                              const ParamRange<T>& range) {
@@ -158,6 +166,11 @@ LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& so
   };
   while (lines.next(line)) {
     if (line.empty()) continue;
+    // mapf-visualizer also reads bare solutions: "t:(x,y),..." lines from the first line on.
+    if (!in_solution && !seen_key && starts_with_timestep(line)) {
+      in_solution = true;
+      r.has_header = false;
+    }
     if (in_solution) {
       const size_t colon = line.find(':');
       if (colon == std::string::npos)
@@ -177,6 +190,7 @@ LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& so
     if (eq == std::string::npos)
       throw Error(source, lines.line_number(), "expected key=value, got '" + line + "'");
     const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    seen_key = true;
     if (key == "agents")
       r.agents = number(value, key, at_least(0));
     else if (key == "map_file")
@@ -205,7 +219,9 @@ LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& so
     }
     // Other keys (LaCAM3 writes a few more, e.g. checkpoints) are informational: skipped.
   }
-  if (!in_solution) throw Error(source, lines.line_number() + 1, "no 'solution=' section");
+  if (!in_solution)
+    throw Error(source, lines.line_number() + 1,
+                "no 'solution=' section (nor headerless 't:(x,y),...' lines from the first line)");
   return r;
 }
 

@@ -211,6 +211,8 @@ Json sweep_snapshot(const SweepConfig& cfg, const SweepPlan& plan, const Json& i
   sweep["memory_limit_mb"] = cfg.memory_limit_mb;
   sweep["kill_grace_s"] = cfg.kill_grace_s;
   sweep["max_runs"] = cfg.max_runs;
+  sweep["warmup"] = cfg.warmup;
+  sweep["save_solutions"] = cfg.save_solutions;
   sweep["planners"] = planners_json(cfg, plan);
 
   Json out = Json::object();

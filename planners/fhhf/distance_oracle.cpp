@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 
 #include "mapfbench/error.hpp"
 
@@ -23,6 +24,9 @@ constexpr int kCellBits = 22;
 constexpr int kGBits = 20;
 constexpr int32_t kNearTarget = 3;
 constexpr size_t kReaimOpenMin = 4096;
+// Landmarks are kept only when the true distances from them exceed Manhattan by more than this
+// factor on average (1.0: empty maps and warehouses; 1.05: Berlin_1_256; 4: mazes).
+constexpr double kLandmarkGain = 1.02;
 constexpr uint64_t kCellMask = (uint64_t(1) << kCellBits) - 1;
 constexpr uint64_t kGMask = (uint64_t(1) << kGBits) - 1;
 uint64_t pack(int32_t f, int32_t g, int32_t cell) {
@@ -34,7 +38,7 @@ int32_t unpack_g(uint64_t key) { return int32_t(kGMask - ((key >> kCellBits) & k
 
 }  // namespace
 
-DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals)
+DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks)
     : grid_(&grid), goals_(goals.begin(), goals.end()), searches_(goals.size()) {
   if (uint64_t(grid.size()) > kCellMask) throw Error("fhhf distance oracle: map too large");
   x_.resize(size_t(grid.size()));
@@ -58,6 +62,65 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals)
     x_[size_t(c)] = grid.x(c);
     y_[size_t(c)] = grid.y(c);
   }
+  build_landmarks(landmarks);
+}
+
+// Farthest-first landmarks: the first is the cell farthest from the first passable cell, each
+// next one the cell farthest from all chosen so far (ties: the lowest cell, so deterministic).
+// One BFS per landmark, plus one to start; distances beyond 65534 are stored as unknown.
+void DistanceOracle::build_landmarks(int wanted) {
+  const int32_t cells = grid_->size();
+  int32_t first = -1;
+  for (int32_t c = 0; c < cells && first < 0; ++c)
+    if (grid_->passable(c)) first = c;
+  if (wanted <= 0 || first < 0) return;
+  std::vector<int32_t> dist(static_cast<size_t>(cells));
+  std::vector<int32_t> queue;
+  queue.reserve(size_t(cells));
+  std::vector<int32_t> nearest(size_t(cells), std::numeric_limits<int32_t>::max());
+  auto bfs = [&](int32_t from) {
+    std::fill(dist.begin(), dist.end(), -1);
+    queue.clear();
+    dist[size_t(from)] = 0;
+    queue.push_back(from);
+    for (size_t h = 0; h < queue.size(); ++h) {
+      const int32_t u = queue[h];
+      for (int32_t v : grid_->neighbors(u))
+        if (dist[size_t(v)] < 0) {
+          dist[size_t(v)] = dist[size_t(u)] + 1;
+          queue.push_back(v);
+        }
+    }
+  };
+  // The farthest cell from `first`'s component is the first landmark.
+  bfs(first);
+  int32_t next = queue.back();
+  num_landmarks_ = wanted;
+  landmark_dist_.assign(size_t(cells) * size_t(wanted), kFar);
+  int64_t sum_dist = 0, sum_manhattan = 0;
+  for (int k = 0; k < wanted; ++k) {
+    bfs(next);
+    for (int32_t c : queue) {
+      const int32_t d = dist[size_t(c)];
+      sum_dist += d;
+      sum_manhattan += manhattan(c, next);
+      landmark_dist_[size_t(c) * size_t(wanted) + size_t(k)] =
+          uint16_t(std::min<int32_t>(d, kFar - 1));
+      nearest[size_t(c)] = std::min(nearest[size_t(c)], d);
+    }
+    int32_t best = -1;
+    for (int32_t c : queue)
+      if (best < 0 || nearest[size_t(c)] > nearest[size_t(best)] ||
+          (nearest[size_t(c)] == nearest[size_t(best)] && c < best))
+        best = c;
+    next = best;
+  }
+  // Where Manhattan is already (almost) the true distance from the landmarks (open maps,
+  // warehouses) the landmarks cannot tighten it and only cost lookups: drop them.
+  if (double(sum_dist) <= kLandmarkGain * double(sum_manhattan)) {
+    num_landmarks_ = 0;
+    landmark_dist_ = {};
+  }
 }
 
 void DistanceOracle::init(int agent, Search& s, int32_t goal) {
@@ -69,6 +132,7 @@ void DistanceOracle::init(int agent, Search& s, int32_t goal) {
   *slot(s, goal) = 0;
   s.open.push_back(pack(0, 0, goal));
   s.target = goal;
+  s.goal = goal;
 }
 
 void DistanceOracle::grow(Search& s) {
@@ -121,6 +185,10 @@ int32_t DistanceOracle::known(const Search& s, int32_t cell) const {
       if (const int32_t* w = find(s, n); w && *w <= kClosed0)
         lower = std::max(lower, kClosed0 - *w - 1);
     if (*v <= lower) return *v;
+    // The heuristic bounds it from below too, and on a 4-connected grid (bipartite) every walk
+    // between two cells has the same parity, so d = g as soon as g - h < 2. This answers most
+    // queries for the neighbour that leads away from the goal, which PIBT asks about every step.
+    if (*v - heuristic(cell, s.goal) < 2) return *v;
   }
   return s.exhausted ? kInf : -1;
 }
@@ -136,7 +204,7 @@ void DistanceOracle::retarget(Search& s, int32_t target) {
   for (const uint64_t key : s.open) {
     const int32_t c = unpack_cell(key), g = unpack_g(key);
     if (*find(s, c) != g) continue;
-    s.open[k++] = pack(g + manhattan(c, target), g, c);
+    s.open[k++] = pack(g + heuristic(c, target), g, c);
   }
   s.open.resize(k);
   std::make_heap(s.open.begin(), s.open.end(), std::greater<>{});
@@ -168,7 +236,7 @@ int32_t DistanceOracle::get(int agent, int32_t cell) {
       int32_t* w = slot(s, n);  // may rehash: `v` is not used below
       if (*w == kNew || (*w >= 0 && *w > g + 1)) {
         *w = g + 1;
-        s.open.push_back(pack(g + 1 + manhattan(n, cell), g + 1, n));
+        s.open.push_back(pack(g + 1 + heuristic(n, cell), g + 1, n));
         std::push_heap(s.open.begin(), s.open.end(), std::greater<>{});
       }
     }

@@ -28,6 +28,7 @@ TEST(SweepConfig, UnknownTopLevelKeyNamesFileLineAndAcceptedKeys) {
             "cfg.yaml:3: unknown key 'agent' in the sweep configuration; accepted: include, "
             "name, maps, scenarios, agents, horizons, seeds, repeats, time_limit_s, "
             "step_time_limit_ms, threads, isolation, memory_limit_mb, kill_grace_s, max_runs, "
+            "warmup, save_solutions, "
             "planners");
 }
 

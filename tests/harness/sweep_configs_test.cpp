@@ -40,6 +40,11 @@ const std::map<std::string, size_t> kRuns = {
     {"quality/quality-ablation-warehouse.yaml", 12},
     {"quality/quality-ablation-random-64.yaml", 12},
     {"suite/movingai-all.yaml", 3600},
+    {"bench/cold-start.yaml", 60},
+    {"bench/cold-start-process.yaml", 60},
+    {"scale/scale-maps.yaml", 300},
+    {"scale/scale-density.yaml", 24},
+    {"scale/scale-paper.yaml", 10},
 };
 
 bool registered(const std::string& name) { return Registry<Planner>::instance().contains(name); }
