@@ -21,6 +21,7 @@
 #include "planners/fhhf/distance_oracle.hpp"
 #include "planners/fhhf/grouper.hpp"
 #include "planners/fhhf/individual_planner.hpp"
+#include "planners/fhhf/plan_refiner.hpp"
 
 namespace mapfbench::fhhf {
 
@@ -41,18 +42,19 @@ class FhhfPlanner final : public OnlinePlanner {
   int horizon() const { return horizon_; }
 
  private:
-  enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kMerge, kNumStages };
+  enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kRefine, kMerge, kNumStages };
   enum Shortcut { kHeld, kDense, kLate };  // why a step ends in one PIBT step (finish_step)
 
   StageContext context();
   // The stages of one step, in the paper's order.
-  void plan_individually(const StageContext& ctx);        // ①
-  void commit_conflict_free(const StageContext& ctx);     // ②
-  void replan_around_committed(const StageContext& ctx);  // ②, one round
-  void group_conflicting(const StageContext& ctx);        // ③
-  void resolve_groups(const StageContext& ctx);           // ④
-  bool relieve_congestion(const StageContext& ctx);       // ⑤; false: gave up
-  void execute_first_step(bool fallback);                 // ⑥
+  void plan_individually(const StageContext& ctx);                   // ①
+  void commit_conflict_free(const StageContext& ctx);                // ②
+  void replan_around_committed(const StageContext& ctx);             // ②, one round
+  void group_conflicting(const StageContext& ctx);                   // ③
+  void resolve_groups(const StageContext& ctx);                      // ④
+  bool relieve_congestion(const StageContext& ctx);                  // ⑤; false: gave up
+  void refine_plans(const StageContext& ctx, const Budget& budget);  // after ⑤ (not the paper's)
+  void execute_first_step(bool fallback);                            // ⑥
   const Config& finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms, Shortcut why);
   bool late(const Budget& budget) const;
   bool pibt_around_committed();
@@ -84,6 +86,7 @@ class FhhfPlanner final : public OnlinePlanner {
   std::unique_ptr<Grouper> grouper_;
   std::unique_ptr<ConflictResolver> resolver_;
   std::unique_ptr<CongestionModule> congestion_;
+  std::unique_ptr<PlanRefiner> refiner_;  // `none` in the paper's configuration
 
   // Run state, between reset() and the end of the run.
   std::shared_ptr<const Grid> grid_;
