@@ -227,7 +227,7 @@ expect_error "error: $tmp/lorr/tiny.domain/tasks/tiny_12.tasks:4: expected the e
   "$bin" lifelong --problem "$tmp/lorr/tiny.domain/tiny_4.json" --planner pibt --steps 5
 # (The list of planners that do grows with the registry: only its start is fixed.)
 run 2 "$bin" lifelong --problem "$tiny" --planner lacam --steps 5
-[[ "$(cat "$tmp/err")" == "error: planner 'lacam' cannot run lifelong MAPF: it is not an online planner that accepts new goals between steps; planners that do: fhhf, pibt, "* ]] ||
+[[ "$(cat "$tmp/err")" == "error: planner 'lacam' cannot run lifelong MAPF: it is not an online planner that accepts new goals between steps; planners that do: fhhf, fhhf_plus, pibt, "* ]] ||
   fail "lifelong: unexpected refusal of lacam: $(cat "$tmp/err")"
 expect_error "error: lifelong: give --problem FILE.json, or --map FILE with --agents N" \
   "$bin" lifelong --planner pibt --steps 5
