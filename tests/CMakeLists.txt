@@ -44,9 +44,13 @@ if(TARGET mapfbench_python)
     if(MAPFBENCH_SANITIZE STREQUAL "undefined")
       set(_lib ubsan)
     endif()
+    # libstdc++ too: the runtime's __cxa_throw interceptor needs the real one present when it
+    # starts, which a python3 that does not link libstdc++ would otherwise load only later.
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=lib${_lib}.so
                     OUTPUT_VARIABLE _runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND _python_env "LD_PRELOAD=${_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE _stdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _python_env "LD_PRELOAD=${_runtime}:${_stdcxx}" "ASAN_OPTIONS=detect_leaks=0")
   elseif(MAPFBENCH_SANITIZE)
     message(STATUS "The Python binding tests do not run under -DMAPFBENCH_SANITIZE=${MAPFBENCH_SANITIZE}")
     set(_python_tests OFF)
