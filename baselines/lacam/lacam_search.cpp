@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 
+#include "mapfbench/error.hpp"
 #include "mapfbench/metrics.hpp"
 #include "mapfbench/parallel.hpp"
 #include "mapfbench/rng.hpp"
@@ -18,6 +19,21 @@ uint64_t hash_config(const Config& c) {
   return mix64(h);
 }
 
+// The windowed mode's space-time obstacles, as PibtKernel::step takes them: moves arriving at
+// offset k.
+struct WindowObstacles {
+  const kernels::HorizonReservationTable* table;
+  int k;
+  bool allowed(int /*agent*/, int32_t from, int32_t to) const {
+    return table == nullptr || table->move_allowed(from, to, k);
+  }
+  // True when the obstacles take `cell` at k + 1: an agent arriving there cannot wait there.
+  bool taken_next(int32_t cell) const {
+    return table != nullptr && k < table->horizon() &&
+           table->occupant(cell, k + 1) != kernels::kNoAgent;
+  }
+};
+
 }  // namespace
 
 LacamSearch::LacamSearch(const Instance& instance, const LacamOptions& options, uint64_t seed,
@@ -28,26 +44,64 @@ LacamSearch::LacamSearch(const Instance& instance, const LacamOptions& options, 
       n_(instance.num_agents()),
       dist_ptr_(dist ? std::move(dist)
                      : std::make_shared<DistanceTable>(*instance.grid, instance.goals)),
-      dist_(*dist_ptr_) {
-  kernels_.reserve(size_t(opt_.pibt_runs));
-  for (int k = 0; k < opt_.pibt_runs; ++k) {
-    kernels_.emplace_back(*instance.grid);
-    if (opt_.swap) kernels_.back().set_swap(instance.goals);
+      dist_(dist_ptr_.get()) {
+  init_kernels();
+}
+
+LacamSearch::LacamSearch(const Instance& instance, const LacamOptions& options, uint64_t seed,
+                         const LacamWindow& window)
+    : instance_(&instance), opt_(options), seed_(seed), n_(instance.num_agents()), window_(window) {
+  if (window_.dist == nullptr) throw Error("LacamSearch: the windowed mode needs distances");
+  if (window_.depth < 1) throw Error("LacamSearch: the window depth must be at least 1");
+  // Leaves are compared by window cost, so g is the sum of loss; the rest is offline-only.
+  opt_.anytime = false;
+  opt_.scatter = false;
+  opt_.refine = false;
+  init_kernels();
+}
+
+void LacamSearch::init_kernels() {
+  if (int(window_.kernels.size()) >= opt_.pibt_runs) {
+    kernels_ = window_.kernels.first(size_t(opt_.pibt_runs));
+  } else {
+    own_kernels_.reserve(size_t(opt_.pibt_runs));
+    for (int k = 0; k < opt_.pibt_runs; ++k) own_kernels_.emplace_back(*instance_->grid);
+    kernels_ = own_kernels_;
+  }
+  for (auto& k : kernels_) {
+    k.set_preferences(nullptr);
+    if (opt_.swap) {
+      k.set_swap(instance_->goals);
+    } else {
+      k.set_swap({});
+    }
   }
   candidates_.assign(size_t(opt_.pibt_runs), Config(static_cast<size_t>(n_)));
+  if (windowed()) {
+    window_orders_.resize(size_t(opt_.pibt_runs));
+    window_orders_next_.resize(size_t(opt_.pibt_runs));
+    window_trapped_.assign(size_t(opt_.pibt_runs), -1);
+  }
   lnodes_.push_back({-1, -1, -1, 0});  // the shared root: no constraint
 }
 
-int LacamSearch::find(const Config& c, uint64_t hash) const {
+uint64_t LacamSearch::key(const Config& c, int depth) const {
+  const uint64_t h = hash_config(c);
+  return windowed() ? mix64(h ^ (uint64_t(uint32_t(depth)) * 0x9e3779b97f4a7c15ULL)) : h;
+}
+
+int LacamSearch::find(const Config& c, uint64_t hash, int depth) const {
   auto it = explored_.find(hash);
   if (it == explored_.end()) return -1;
-  for (int k = it->second; k != -1; k = nodes_[size_t(k)].chain)
-    if (nodes_[size_t(k)].config == c) return k;
+  for (int k = it->second; k != -1; k = nodes_[size_t(k)].chain) {
+    const HNode& node = nodes_[size_t(k)];
+    if (node.config == c && (!windowed() || node.depth == depth)) return k;
+  }
   return -1;
 }
 
 int64_t LacamSearch::edge_cost(const Config& a, const Config& b) const {
-  return opt_.anytime ? sum_of_loss(a, b) : 1;
+  return opt_.anytime || windowed() ? sum_of_loss(a, b) : 1;
 }
 
 int64_t LacamSearch::sum_of_loss(const Config& a, const Config& b) const {
@@ -60,9 +114,9 @@ int64_t LacamSearch::sum_of_loss(const Config& a, const Config& b) const {
 }
 
 int64_t LacamSearch::heuristic(const Config& c) {
-  if (!opt_.anytime) return 0;  // only the anytime search prunes by f
+  if (!opt_.anytime && !windowed()) return 0;  // only these searches prune by f
   int64_t h = 0;
-  for (int i = 0; i < n_; ++i) h += dist_.get(i, c[size_t(i)]);
+  for (int i = 0; i < n_; ++i) h += dist(i, c[size_t(i)]);
   return h;
 }
 
@@ -70,7 +124,8 @@ int LacamSearch::create(Config&& c, int parent) {
   const int id = int(nodes_.size());
   nodes_.emplace_back();
   HNode& h = nodes_.back();
-  h.hash = hash_config(c);
+  h.depth = parent == -1 ? 0 : nodes_[size_t(parent)].depth + 1;
+  h.hash = key(c, h.depth);
   h.config = std::move(c);
   h.parent = parent;
   h.h = heuristic(h.config);
@@ -80,11 +135,10 @@ int LacamSearch::create(Config&& c, int parent) {
   if (parent == -1) {
     const float divisor = float(opt_.priority_divisor > 0 ? opt_.priority_divisor : n_);
     h.priority.resize(n_);
-    for (int i = 0; i < n_; ++i)
-      h.priority.set(i, float(dist_.get(i, h.config[size_t(i)])) / divisor);
+    for (int i = 0; i < n_; ++i) h.priority.set(i, float(dist(i, h.config[size_t(i)])) / divisor);
   } else {
     h.priority = nodes_[size_t(parent)].priority;
-    for (int i = 0; i < n_; ++i) h.priority.advance(i, dist_.get(i, h.config[size_t(i)]) == 0);
+    for (int i = 0; i < n_; ++i) h.priority.advance(i, dist(i, h.config[size_t(i)]) == 0);
   }
   h.order.resize(static_cast<size_t>(n_));
   std::iota(h.order.begin(), h.order.end(), 0);
@@ -120,8 +174,11 @@ int LacamSearch::next_lnode(int hid) {
     const int32_t here = h.config[size_t(i)];
     std::array<int32_t, 5> cells;
     int m = 0;
-    for (int32_t u : instance_->grid->neighbors(here)) cells[size_t(m++)] = u;
-    cells[size_t(m++)] = here;
+    // The windowed mode constrains only to moves the obstacles allow (arriving at depth + 1).
+    const WindowObstacles obstacles{window_.obstacles, h.depth + 1};
+    for (int32_t u : instance_->grid->neighbors(here))
+      if (obstacles.allowed(i, here, u)) cells[size_t(m++)] = u;
+    if (obstacles.allowed(i, here, here)) cells[size_t(m++)] = here;
     SplitMix64 rng(counter_hash(seed_, uint64_t(hid), uint64_t(l), RngPurpose::lacam, 1));
     std::shuffle(cells.begin(), cells.begin() + m, rng);
     for (int k = 0; k < m; ++k) {
@@ -140,21 +197,60 @@ bool LacamSearch::generate(int hid, int l, Config& out) {
     first[size_t(lnodes_[size_t(k)].who)] = lnodes_[size_t(k)].where;
   if (!kernels_[0].constraints_consistent(h.config, first)) return false;
   for (int k = 1; k < opt_.pibt_runs; ++k) candidates_[size_t(k)] = first;
+  if (windowed()) window_constraints_ = first;
 
   std::vector<int64_t> score(size_t(opt_.pibt_runs), std::numeric_limits<int64_t>::max());
   const int t = int(iterations_ & 0x3fffffff);
   auto run = [&](int k) {
-    auto d = [&](int i, int32_t c) { return dist_.get(i, c); };
+    // In the windowed mode PIBT ranks a cell the obstacles take next step as if it were farther
+    // from the goal: PIBT looks one step ahead only, and a greedy step into a cell about to be
+    // taken is how it traps itself; the cell stays usable when nothing better is free.
+    const WindowObstacles obstacles{window_.obstacles, h.depth + 1};
+    auto d = [&](int i, int32_t c) {
+      const int32_t base = dist(i, c);
+      return windowed() && obstacles.taken_next(c) ? base + kTakenPenalty : base;
+    };
     Config& to = candidates_[size_t(k)];
     const uint64_t s = counter_hash(seed_, uint64_t(k), uint64_t(hid), RngPurpose::lacam, 2);
-    if (!kernels_[size_t(k)].step(h.config, to, h.order, d, s, t)) return;
+    bool stepped = false;
+    if (!windowed()) {
+      stepped = kernels_[size_t(k)].step(h.config, to, h.order, d, s, t);
+    } else {
+      // Obstacles make PIBT steps fail where the classic setting cannot; before leaving it to
+      // the constraint tree, retry a few times with the agents it could not place moved first.
+      std::vector<int>& order = window_orders_[size_t(k)];
+      std::vector<int>& next_order = window_orders_next_[size_t(k)];
+      order.assign(h.order.begin(), h.order.end());
+      for (int attempt = 0; attempt <= kWindowRetries; ++attempt) {
+        if (attempt > 0) {
+          next_order.clear();
+          for (int i : order)
+            if (to[size_t(i)] == kernels::PibtKernel::kUndecided) next_order.push_back(i);
+          for (int i : order)
+            if (to[size_t(i)] != kernels::PibtKernel::kUndecided) next_order.push_back(i);
+          std::swap(order, next_order);
+          to = window_constraints_;
+        }
+        stepped = kernels_[size_t(k)].step(h.config, to, order, d, s, t, obstacles);
+        if (stepped) break;
+      }
+      if (!stepped) {  // the agent it could not place: see give_up
+        window_trapped_[size_t(k)] = -1;
+        for (int i : order)
+          if (to[size_t(i)] == kernels::PibtKernel::kUndecided) {
+            window_trapped_[size_t(k)] = i;
+            break;
+          }
+      }
+    }
+    if (!stepped) return;
     // One run needs no score; several compare edge cost + heuristic, as the published planner.
     if (opt_.pibt_runs == 1) {
       score[size_t(k)] = 0;
       return;
     }
     int64_t sc = sum_of_loss(h.config, to);
-    for (int i = 0; i < n_; ++i) sc += dist_.get(i, to[size_t(i)]);
+    for (int i = 0; i < n_; ++i) sc += dist(i, to[size_t(i)]);
     score[size_t(k)] = sc;
   };
   if (opt_.pibt_runs == 1) {
@@ -171,7 +267,10 @@ bool LacamSearch::generate(int hid, int l, Config& out) {
     ++generated_;
     if (best == -1 || score[size_t(k)] < score[size_t(best)]) best = k;
   }
-  if (best == -1) return false;
+  if (best == -1) {
+    if (windowed()) nodes_[size_t(hid)].trapped = window_trapped_[0];
+    return false;
+  }
   out = candidates_[size_t(best)];
   return true;
 }
@@ -201,6 +300,55 @@ void LacamSearch::rewrite(int from, int to) {
   }
 }
 
+PlanResult LacamSearch::window_result(bool capped) const {
+  PlanResult result;
+  result.stats["iterations"] = iterations_;
+  result.stats["hnodes"] = int64_t(nodes_.size());
+  result.stats["pibt_failures"] = pibt_failures_;
+  if (goal_ != -1) {
+    const HNode& leaf = nodes_[size_t(goal_)];
+    result.status = Status::solved;
+    result.stats["window_cost"] = leaf.f;
+    result.stats["window_bound"] = window_bound_;
+    result.solution = backtrack(goal_);
+  } else if (open_.empty() && init_ != -1) {
+    // Not a proof of infeasibility: dead-end nodes are given up before they are exhausted.
+    result.status = Status::failed;
+    result.message = "search ended without a " + std::to_string(window_.depth) + "-step plan";
+  } else {
+    result.status = capped ? Status::failed : Status::timeout;
+    result.message = "budget ended before a " + std::to_string(window_.depth) + "-step plan";
+  }
+  return result;
+}
+
+void LacamSearch::give_up(int hid, bool at_front) {
+  if (at_front) open_.pop_front();
+  const HNode& h = nodes_[size_t(hid)];
+  if (h.parent == -1) return;
+  HNode& p = nodes_[size_t(h.parent)];
+  ++p.failures;
+  const int x = h.trapped;
+  if (x == -1 || x == p.rescued) return;
+  // The parent tries the trapped agent's other moves first, ahead of its queued constraints.
+  p.rescued = x;
+  p.trapped = x;
+  const int32_t here = p.config[size_t(x)];
+  const WindowObstacles obstacles{window_.obstacles, p.depth + 1};
+  std::array<int32_t, 5> cells;
+  int m = 0;
+  for (int32_t u : instance_->grid->neighbors(here)) cells[size_t(m++)] = u;
+  cells[size_t(m++)] = here;
+  std::vector<int32_t> fresh;
+  for (int k = 0; k < m; ++k) {
+    const int32_t c = cells[size_t(k)];
+    if (c == h.config[size_t(x)] || !obstacles.allowed(x, here, c)) continue;
+    fresh.push_back(int32_t(lnodes_.size()));
+    lnodes_.push_back({0, x, c, 1});
+  }
+  p.ltree.insert(p.ltree.begin() + std::ptrdiff_t(p.lhead), fresh.begin(), fresh.end());
+}
+
 Solution LacamSearch::backtrack(int h) const {
   Solution sol;
   for (int k = h; k != -1; k = nodes_[size_t(k)].parent) sol.push_back(nodes_[size_t(k)].config);
@@ -227,11 +375,11 @@ void LacamSearch::check_goal_improved(Observer& obs) {
 void LacamSearch::inject(const Solution& sol) {
   // Forcibly adds the refined solution's configurations to the search graph, so the search
   // rewires through them (and its incumbent g drops to the refined cost).
-  int from = find(sol[0], hash_config(sol[0]));
+  int from = find(sol[0], key(sol[0], 0), 0);
   if (from == -1) return;
   for (size_t t = 1; t < sol.size(); ++t) {
-    const uint64_t hash = hash_config(sol[t]);
-    int to = find(sol[t], hash);
+    const uint64_t hash = key(sol[t], int(t));
+    int to = find(sol[t], hash, int(t));
     if (to != -1) {
       rewrite(from, to);
     } else {
@@ -276,23 +424,24 @@ PlanResult LacamSearch::run(const Budget& budget, Observer& obs) {
   PlanResult result;
   // Every table is needed by the first PIBT step anyway: build them all in parallel, which also
   // makes them read-only, as the parallel PIBT runs and refiners require.
-  dist_.complete_all([&] { return budget.expired(); });
+  if (!windowed()) dist_->complete_all([&] { return budget.expired(); });
   if (opt_.scatter && !budget.expired()) {
     // Half of what is left at most, as the published planner: the search needs the rest.
     Budget half = budget;
     if (budget.deadline()) half = budget.combined(Budget::milliseconds(budget.remaining_ms() / 2));
-    scatter_ = std::make_unique<Scatter>(*instance_, dist_, opt_.scatter_margin, seed_);
+    scatter_ = std::make_unique<Scatter>(*instance_, *dist_, opt_.scatter_margin, seed_);
     scatter_->build(half, 16);
     for (auto& k : kernels_) k.set_preferences(scatter_.get());
   }
   if (opt_.refine && opt_.anytime)
-    for (int r = 0; r < opt_.refiners; ++r) refiners_.emplace_back(*instance_, dist_);
+    for (int r = 0; r < opt_.refiners; ++r) refiners_.emplace_back(*instance_, *dist_);
 
   SplitMix64 rng(counter_hash(seed_, 0, 0, RngPurpose::lacam, 3));
   // Tables the deadline cut short would be filled lazily, one by one, by the first node.
   if (!budget.expired()) {
     init_ = create(Config(instance_->starts), -1);
     open_.push_back(init_);
+    window_bound_ = nodes_[size_t(init_)].h;
   }
   bool capped = false;
   int64_t since_refine = 0;
@@ -320,7 +469,17 @@ PlanResult LacamSearch::run(const Budget& budget, Observer& obs) {
       if (at_front) open_.pop_front();
       continue;
     }
-    if (goal_ == -1 && h->config == instance_->goals) {
+    if (windowed() && h->failures >= kWindowDeadEnd) {
+      give_up(hid, at_front);
+      continue;
+    }
+    if (windowed() && h->depth >= window_.depth) {  // a leaf, cheaper than the incumbent
+      goal_ = hid;
+      if (at_front) open_.pop_front();
+      if (h->f <= window_bound_) break;  // no leaf can be cheaper
+      continue;
+    }
+    if (!windowed() && goal_ == -1 && h->config == instance_->goals) {
       goal_ = hid;
       check_goal_improved(obs);
       if (!opt_.anytime) break;
@@ -328,12 +487,19 @@ PlanResult LacamSearch::run(const Budget& budget, Observer& obs) {
     }
     const int l = next_lnode(hid);
     if (l == -1) {
-      if (at_front) open_.pop_front();
+      if (windowed()) {
+        give_up(hid, at_front);
+      } else if (at_front) {
+        open_.pop_front();
+      }
       continue;
     }
-    if (!generate(hid, l, next)) continue;
-    const uint64_t hash = hash_config(next);
-    const int known = find(next, hash);
+    if (!generate(hid, l, next)) {
+      if (windowed()) ++h->failures;
+      continue;
+    }
+    const uint64_t hash = key(next, h->depth + 1);
+    const int known = find(next, hash, h->depth + 1);
     if (known != -1) {
       // Also before the first solution and without `anytime` (as LaCAM2 always does): the
       // solution is traced back along the cheapest parents known, here the fewest steps.
@@ -344,6 +510,7 @@ PlanResult LacamSearch::run(const Budget& budget, Observer& obs) {
       open_.push_front(create(Config(next), hid));
     }
   }
+  if (windowed()) return window_result(capped);
   // One last look at what the search graph holds (rewiring may have improved the goal).
   check_goal_improved(obs);
 

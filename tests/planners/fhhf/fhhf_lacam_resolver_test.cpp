@@ -1,0 +1,184 @@
+// FHHF's `lacam` group resolver (baselines/lacam's search in its windowed mode): valid group plans
+// around committed agents, the dead-end cases where PIBT and prioritized planning fail, and the
+// same solutions at any thread count.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "planners/fhhf/conflict_resolver.hpp"
+#include "tests/planners/fhhf/fhhf_test_support.hpp"
+
+namespace mapfbench::fhhf {
+namespace {
+
+using testing::random_instance;
+using testing::run_fhhf;
+
+std::unique_ptr<ConflictResolver> make_resolver(const std::string& name,
+                                                const testing::Sets& sets = {}) {
+  Params p;
+  for (const auto& [k, v] : sets) p.set(k, v);
+  auto r = Registry<ConflictResolver>::instance().create(name, p, Context{0, 1});
+  p.finish();
+  return r;
+}
+
+// One step's window: the instance's starts as C_t, agents' priorities by id (lower id first).
+struct Window {
+  Instance inst;
+  DistanceOracle dist;
+  PathTable paths;
+  StageContext ctx;
+  std::vector<double> priority;
+  kernels::HorizonReservationTable committed;
+  Window(Instance i, int horizon) : inst(std::move(i)), dist(*inst.grid, inst.goals) {
+    const int n = inst.num_agents();
+    paths.resize(n, horizon);
+    for (int a = 0; a < n; ++a) priority.push_back(double(n - a));
+    ctx.grid = inst.grid.get();
+    ctx.goals = inst.goals;
+    ctx.current = inst.starts;
+    ctx.dist = &dist;
+    ctx.priority = priority;
+    ctx.horizon = horizon;
+    ctx.seed = 5;
+    committed.reset(horizon, size_t(n));
+  }
+  // Fixes agent a's window path (x, y per offset 0..H) as a committed obstacle.
+  void commit(int a, const std::vector<std::pair<int, int>>& cells) {
+    auto row = paths.row(a);
+    for (size_t k = 0; k < row.size(); ++k)
+      row[k] = inst.grid->id(cells[std::min(k, cells.size() - 1)].first,
+                             cells[std::min(k, cells.size() - 1)].second);
+    committed.add(a, row);
+  }
+  int64_t goal_distance_at_end(std::span<const int> group) {
+    int64_t d = 0;
+    for (int a : group) d += dist.get(a, paths.row(a)[size_t(ctx.horizon)]);
+    return d;
+  }
+};
+
+// The group's rows: start at C_t, valid moves, no vertex or swap conflict among the members,
+// and every move allowed by the committed table.
+::testing::AssertionResult valid_group_plan(const Window& w, std::span<const int> group) {
+  TransitionChecker checker(*w.inst.grid);
+  const size_t m = group.size();
+  Config from(m), to(m);
+  for (int a : group)
+    if (w.paths.row(a)[0] != w.inst.starts[size_t(a)])
+      return ::testing::AssertionFailure() << "agent " << a << " does not start at C_t";
+  for (int k = 0; k < w.ctx.horizon; ++k) {
+    for (size_t i = 0; i < m; ++i) {
+      from[i] = w.paths.row(group[i])[size_t(k)];
+      to[i] = w.paths.row(group[i])[size_t(k + 1)];
+    }
+    if (auto v = checker.check(from, to, k)) return ::testing::AssertionFailure() << v->message;
+  }
+  for (int a : group)
+    if (!w.committed.path_allowed(w.paths.row(a)))
+      return ::testing::AssertionFailure() << "agent " << a << " runs into a committed agent";
+  return ::testing::AssertionSuccess();
+}
+
+TEST(LacamResolver, PlansValidGroupsAroundCommittedAgents) {
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    Window w(random_instance(20, 20, 0.1, 60, seed), 8);
+    // The first half plans with the paper's PIBT around the rest waiting in place, and is
+    // committed (so waiting is one valid plan of the rest); the rest is one group.
+    std::vector<int> first(30), rest(30);
+    std::iota(first.begin(), first.end(), 0);
+    std::iota(rest.begin(), rest.end(), 30);
+    kernels::HorizonReservationTable waiting;
+    waiting.reset(8, 30);
+    for (int a : rest) {
+      std::fill(w.paths.row(a).begin(), w.paths.row(a).end(), w.inst.starts[size_t(a)]);
+      waiting.add(a, w.paths.row(a));
+    }
+    ASSERT_TRUE(make_resolver("pibt")->resolve(w.ctx, first, waiting, w.paths));
+    for (int a : first) w.committed.add(a, w.paths.row(a));
+    auto lacam = make_resolver("lacam");
+    ASSERT_TRUE(lacam->resolve(w.ctx, rest, w.committed, w.paths)) << "seed " << seed;
+    EXPECT_TRUE(valid_group_plan(w, rest)) << "seed " << seed;
+  }
+}
+
+// A dead-end corridor east of a 3 x 3 room: x = 3..6 on row 1, closed at (6, 1).
+std::shared_ptr<const Grid> dead_end() {
+  return mapfbench::testing::grid_from_rows({"...@@@@", ".......", "...@@@@"});
+}
+
+TEST(LacamResolver, WaitsOutsideTheDeadEndWherePibtWalksIntoIt) {
+  // Agent 0 at the corridor's mouth wants the dead end; committed agent 1 walks in behind it
+  // and parks there. PIBT steps greedily in and is trapped when agent 1 arrives (no step is
+  // then possible); the search backtracks to a plan that lets agent 1 pass first.
+  Window w(mapfbench::testing::make_instance(dead_end(), {{2, 1}, {0, 1}}, {{6, 1}, {0, 0}}), 8);
+  w.commit(1, {{0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, 1}, {5, 1}, {6, 1}});
+  const std::vector<int> group = {0};
+  EXPECT_FALSE(make_resolver("pibt")->resolve(w.ctx, group, w.committed, w.paths));
+  EXPECT_FALSE(
+      make_resolver("pibt", {{"swap", "true"}})->resolve(w.ctx, group, w.committed, w.paths));
+  ASSERT_TRUE(make_resolver("lacam")->resolve(w.ctx, group, w.committed, w.paths));
+  EXPECT_TRUE(valid_group_plan(w, group));
+  // Through first_then, PIBT's failure falls through to the search.
+  auto chain = make_resolver("first_then", {{"first", "pibt"}, {"second", "lacam"}});
+  ASSERT_TRUE(chain->resolve(w.ctx, group, w.committed, w.paths));
+  EXPECT_TRUE(valid_group_plan(w, group));
+}
+
+TEST(LacamResolver, SolvesTheDeadEndOrderPrioritizedPlanningCannot) {
+  // Agent 0 (first by priority) at the mouth wants the dead end, agent 1 inside wants out.
+  // Prioritized planning routes agent 0 straight in and then finds no path for agent 1; the
+  // search lets agent 0 step aside, and both are on their goals within the window.
+  Window w(mapfbench::testing::make_instance(dead_end(), {{3, 1}, {4, 1}}, {{6, 1}, {0, 1}}), 10);
+  const std::vector<int> group = {0, 1};
+  EXPECT_FALSE(make_resolver("prioritized")->resolve(w.ctx, group, w.committed, w.paths));
+  auto lacam = make_resolver("lacam");
+  ASSERT_TRUE(lacam->resolve(w.ctx, group, w.committed, w.paths));
+  EXPECT_TRUE(valid_group_plan(w, group));
+  EXPECT_EQ(w.goal_distance_at_end(group), 0);
+  auto chain = make_resolver("first_then", {{"first", "prioritized"},
+                                            {"second", "first_then"},
+                                            {"second.first", "lacam"},
+                                            {"second.second", "pibt"}});
+  ASSERT_TRUE(chain->resolve(w.ctx, group, w.committed, w.paths));
+  EXPECT_EQ(w.goal_distance_at_end(group), 0);
+}
+
+TEST(LacamResolver, ReportsFailureWhenNoWindowPlanExists) {
+  // Agent 0 in the dead end, committed agent 1 walking in to its cell: nowhere to go.
+  Window w(mapfbench::testing::make_instance(dead_end(), {{6, 1}, {4, 1}}, {{6, 1}, {5, 1}}), 4);
+  w.commit(1, {{4, 1}, {5, 1}, {6, 1}});
+  const std::vector<int> group = {0};
+  EXPECT_FALSE(make_resolver("lacam")->resolve(w.ctx, group, w.committed, w.paths));
+}
+
+TEST(LacamResolver, FhhfWithItSolvesValidlyAndTheSameAcrossThreadCounts) {
+  const Instance inst = random_instance(32, 32, 0.15, 150, 11);
+  const testing::Sets sets = {{"horizon", "10"},
+                              {"resolver", "first_then"},
+                              {"resolver.second", "first_then"},
+                              {"resolver.second.first", "lacam"},
+                              {"resolver.second.second", "pibt"}};
+  auto solve_in = [&](int threads, const testing::Sets& s) {
+    testing::Outcome out;
+    tbb::task_arena arena(threads);
+    arena.execute([&] { out = run_fhhf(inst, s, 4, Budget::seconds(60), "fhhf_plus"); });
+    return out;
+  };
+  const auto one = solve_in(1, sets);
+  const auto two = solve_in(2, sets);
+  ASSERT_EQ(one.result.status, Status::solved) << one.result.message;
+  EXPECT_FALSE(one.violation) << one.violation->message;
+  EXPECT_TRUE(one.result.solution == two.result.solution) << "differs between 1 and 2 threads";
+  const auto alone = solve_in(2, {{"horizon", "10"}, {"resolver", "lacam"}});
+  ASSERT_EQ(alone.result.status, Status::solved) << alone.result.message;
+  EXPECT_FALSE(alone.violation) << alone.violation->message;
+  EXPECT_TRUE(alone.result.solution ==
+              solve_in(1, {{"horizon", "10"}, {"resolver", "lacam"}}).result.solution);
+}
+
+}  // namespace
+}  // namespace mapfbench::fhhf
