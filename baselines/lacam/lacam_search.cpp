@@ -132,7 +132,10 @@ int LacamSearch::create(Config&& c, int parent) {
   // PIBT's priority rule, each node one step on from its parent. The initial priorities are the
   // start distances divided as in the published planners (LaCAM2 by N, LaCAM3 by 10000), so
   // farther agents go first.
-  if (parent == -1) {
+  if (parent == -1 && !window_.priority.empty()) {
+    h.priority.resize(n_);
+    for (int i = 0; i < n_; ++i) h.priority.set(i, float(window_.priority[size_t(i)]));
+  } else if (parent == -1) {
     const float divisor = float(opt_.priority_divisor > 0 ? opt_.priority_divisor : n_);
     h.priority.resize(n_);
     for (int i = 0; i < n_; ++i) h.priority.set(i, float(dist(i, h.config[size_t(i)])) / divisor);

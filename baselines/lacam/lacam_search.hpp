@@ -47,6 +47,11 @@ struct LacamWindow {
   const kernels::HorizonReservationTable* obstacles = nullptr;
   // Goal distances indexed by the instance's agents (required). Not owned.
   Distances* dist = nullptr;
+  // The agents' PIBT priorities at the root (higher first; empty: LaCAM's own, the start
+  // distances). An online caller passes its persistent priorities, which rise while an agent
+  // waits: a search that starts each step from the distances alone lets the same agents yield
+  // step after step, and the group can circle forever.
+  std::span<const double> priority;
   // PIBT kernels to reuse across searches on one grid, at least pibt_runs (empty: the search
   // makes its own; a kernel holds two grid-sized arrays).
   std::span<kernels::PibtKernel> kernels;
@@ -139,8 +144,8 @@ class LacamSearch {
   // The windowed mode's retries of a failed PIBT step (see generate): its constraints, and one
   // pair of priority orders per PIBT run.
   static constexpr int kWindowRetries = 3;
-  static constexpr int kTakenPenalty = 2;  // see generate
-  static constexpr int kWindowDeadEnd = 16;      // failed generations before a node is given up
+  static constexpr int kTakenPenalty = 2;    // see generate
+  static constexpr int kWindowDeadEnd = 16;  // failed generations before a node is given up
   Config window_constraints_;
   std::vector<std::vector<int>> window_orders_, window_orders_next_;
   std::vector<int> window_trapped_;

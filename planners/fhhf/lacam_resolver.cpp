@@ -52,6 +52,10 @@ class LacamResolver final : public ConflictResolver {
         "and the resolver fails (so first_then tries the next) if none was found. A count, not "
         "a time, so results do not depend on the machine or the thread count",
         at_least(1));
+    use_priorities_ = params.get<bool>(
+        "fhhf_priorities", true,
+        "start the search from FHHF's persistent PIBT priorities (they rise while an agent "
+        "waits); false: LaCAM's own, the start distances, the same every step");
     // One PIBT run per expansion: parallel runs would query one agent's distances from several
     // threads, which the distance oracle does not allow.
     options_.pibt_runs = 1;
@@ -67,10 +71,12 @@ class LacamResolver final : public ConflictResolver {
     }
     const int m = int(group.size());
     s.instance.starts.resize(size_t(m));
+    s.priority.resize(size_t(m));
     s.instance.goals.resize(size_t(m));
     for (int i = 0; i < m; ++i) {
       s.instance.starts[size_t(i)] = ctx.current[size_t(group[size_t(i)])];
       s.instance.goals[size_t(i)] = ctx.goals[size_t(group[size_t(i)])];
+      s.priority[size_t(i)] = ctx.priority[size_t(group[size_t(i)])];
     }
     s.dist.bind(ctx.dist, group);
     baselines::LacamWindow window;
@@ -78,6 +84,7 @@ class LacamResolver final : public ConflictResolver {
     window.obstacles = &committed;
     window.dist = &s.dist;
     window.kernels = s.kernels;
+    if (use_priorities_) window.priority = s.priority;
     // Keyed by the step and the group's first member: the same group at the same step searches
     // the same way, whichever thread resolves it.
     const uint64_t seed =
@@ -98,7 +105,9 @@ class LacamResolver final : public ConflictResolver {
     std::vector<kernels::PibtKernel> kernels;  // grid-sized: made once per thread
     Instance instance;                         // the group: current cells and goals
     GroupDistances dist;
+    std::vector<double> priority;  // FHHF's, by member
   };
+  bool use_priorities_ = true;
   baselines::LacamOptions options_;
   int max_nodes_ = 2000;
   tbb::enumerable_thread_specific<Scratch> scratch_;
