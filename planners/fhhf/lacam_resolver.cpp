@@ -64,7 +64,11 @@ class LacamResolver final : public ConflictResolver {
   bool resolve(const StageContext& ctx, std::span<const int> group,
                const kernels::HorizonReservationTable& committed, PathTable& paths) override {
     Scratch& s = scratch_.local();
-    if (s.kernels.empty()) {
+    // First call on this thread, or another map (a new grid may reuse a freed one's address:
+    // the kernels' arrays must still have its size).
+    if (s.instance.grid.get() != ctx.grid || s.cells != ctx.grid->size()) {
+      s.cells = ctx.grid->size();
+      s.kernels.clear();
       s.kernels.emplace_back(*ctx.grid);
       // Not owned: the search only reads the grid, which outlives every step.
       s.instance.grid = std::shared_ptr<const Grid>(std::shared_ptr<const Grid>(), ctx.grid);
@@ -102,7 +106,8 @@ class LacamResolver final : public ConflictResolver {
 
  private:
   struct Scratch {
-    std::vector<kernels::PibtKernel> kernels;  // grid-sized: made once per thread
+    std::vector<kernels::PibtKernel> kernels;  // grid-sized: made once per thread and map
+    int32_t cells = 0;                         // the size of the kernels' grid
     Instance instance;                         // the group: current cells and goals
     GroupDistances dist;
     std::vector<double> priority;  // FHHF's, by member

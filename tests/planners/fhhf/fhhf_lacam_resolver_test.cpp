@@ -83,7 +83,14 @@ struct Window {
   return ::testing::AssertionSuccess();
 }
 
+// A dead-end corridor east of a 3 x 3 room: x = 3..6 on row 1, closed at (6, 1).
+std::shared_ptr<const Grid> dead_end() {
+  return mapfbench::testing::grid_from_rows({"...@@@@", ".......", "...@@@@"});
+}
+
 TEST(LacamResolver, PlansValidGroupsAroundCommittedAgents) {
+  // One resolver for every window, on maps of two sizes: its per-thread scratch follows the grid.
+  auto lacam = make_resolver("lacam");
   for (uint64_t seed : {1u, 2u, 3u}) {
     Window w(random_instance(20, 20, 0.1, 60, seed), 8);
     // The first half plans with the paper's PIBT around the rest waiting in place, and is
@@ -99,15 +106,14 @@ TEST(LacamResolver, PlansValidGroupsAroundCommittedAgents) {
     }
     ASSERT_TRUE(make_resolver("pibt")->resolve(w.ctx, first, waiting, w.paths));
     for (int a : first) w.committed.add(a, w.paths.row(a));
-    auto lacam = make_resolver("lacam");
     ASSERT_TRUE(lacam->resolve(w.ctx, rest, w.committed, w.paths)) << "seed " << seed;
     EXPECT_TRUE(valid_group_plan(w, rest)) << "seed " << seed;
   }
-}
-
-// A dead-end corridor east of a 3 x 3 room: x = 3..6 on row 1, closed at (6, 1).
-std::shared_ptr<const Grid> dead_end() {
-  return mapfbench::testing::grid_from_rows({"...@@@@", ".......", "...@@@@"});
+  Window small(mapfbench::testing::make_instance(dead_end(), {{0, 0}, {6, 1}}, {{6, 1}, {0, 0}}),
+               12);
+  const std::vector<int> both = {0, 1};
+  ASSERT_TRUE(lacam->resolve(small.ctx, both, small.committed, small.paths));
+  EXPECT_TRUE(valid_group_plan(small, both));
 }
 
 TEST(LacamResolver, WaitsOutsideTheDeadEndWherePibtWalksIntoIt) {
