@@ -89,6 +89,9 @@ class OnlinePlanner:
     ids or (N, 2) of (x, y) (step(remaining_ms) also works). The run ends when every agent is
     at its goal, at the step limit (the `max_steps` parameter, default the class attribute
     max_steps), or at the deadline. stats() may return a dict for the record's stats.
+
+    A planner that also defines set_goals(goals) runs lifelong MAPF (a sweep's `lifelong:`
+    section): before every step it gets every agent's goal as (N,) cell ids, changed or not.
     """
 
     max_steps = 10000
@@ -185,11 +188,13 @@ class _Congestion:
 
 
 class _Planner:
-    __slots__ = ("obj", "_mapfbench_max_steps", "_takes_budget")
+    __slots__ = ("obj", "_mapfbench_max_steps", "_mapfbench_goal_changes", "_takes_budget")
 
     def __init__(self, obj, max_steps):
         self.obj = obj
         self._mapfbench_max_steps = max_steps
+        # Defining set_goals is the declaration that the planner takes goal changes.
+        self._mapfbench_goal_changes = callable(getattr(obj, "set_goals", None))
         self._takes_budget = _accepts(obj.step, 1)
 
     def _mapfbench_reset(self, instance):
@@ -197,6 +202,9 @@ class _Planner:
 
     def _mapfbench_step(self, remaining_ms):
         return self.obj.step(remaining_ms) if self._takes_budget else self.obj.step()
+
+    def _mapfbench_set_goals(self, goals):
+        self.obj.set_goals(goals)
 
     def _mapfbench_stats(self):
         stats = getattr(self.obj, "stats", None)

@@ -385,8 +385,29 @@ class CongestionAdapter final : public fhhf::CongestionModule {
 
 class OnlinePlannerAdapter final : public OnlinePlanner {
  public:
-  OnlinePlannerAdapter(std::unique_ptr<PyComponent> py, int max_steps)
-      : py_(std::move(py)), max_steps_(max_steps) {}
+  OnlinePlannerAdapter(std::unique_ptr<PyComponent> py, int max_steps, bool goal_changes)
+      : py_(std::move(py)), max_steps_(max_steps), goal_changes_(goal_changes) {}
+
+  // A Python planner that defines set_goals(goals) runs lifelong MAPF.
+  Capabilities capabilities() const override {
+    Capabilities c = OnlinePlanner::capabilities();
+    c.goal_changes = goal_changes_;
+    return c;
+  }
+
+  // Every agent's goal, changed or not, as (N,) cell ids: the Python side sees the same call the
+  // harness makes to a C++ planner.
+  void set_goals(std::span<const int32_t> goals) override {
+    if (!goal_changes_) {
+      OnlinePlanner::set_goals(goals);
+      return;
+    }
+    if (goals.size() != goals_.size())
+      throw Error(fmt::format("{}: set_goals() with {} goals for {} agents", py_->what(),
+                              goals.size(), goals_.size()));
+    goals_.assign(goals.begin(), goals.end());
+    py_->call([&](const py::object& obj) { obj.attr("_mapfbench_set_goals")(int_array(goals)); });
+  }
 
   void reset(const Instance& instance) override {
     grid_ = instance.grid;
@@ -427,6 +448,7 @@ class OnlinePlannerAdapter final : public OnlinePlanner {
  private:
   std::unique_ptr<PyComponent> py_;
   int max_steps_;
+  bool goal_changes_;
   std::shared_ptr<const Grid> grid_;
   Config goals_, current_;
   int t_ = 0;
@@ -517,17 +539,21 @@ typename Registry<I>::Factory make_factory(std::shared_ptr<PyRef> factory, std::
     py::object view = py::cast(ParamsView{params});
     py::object obj;
     int max_steps = 0;
+    bool goal_changes = false;
     try {
       obj = factory->get()(view, py::make_tuple(ctx.seed, ctx.threads));
-      if constexpr (std::is_same_v<Adapter, OnlinePlannerAdapter>)
+      if constexpr (std::is_same_v<Adapter, OnlinePlannerAdapter>) {
         max_steps = obj.attr("_mapfbench_max_steps").cast<int>();
+        goal_changes = obj.attr("_mapfbench_goal_changes").cast<bool>();
+      }
     } catch (const py::error_already_set& e) {
       view.cast<ParamsView*>()->alive = false;
       rethrow(what, e);
     }
     view.cast<ParamsView*>()->alive = false;
     if constexpr (std::is_same_v<Adapter, OnlinePlannerAdapter>)
-      return std::make_unique<Adapter>(std::make_unique<PyComponent>(obj, what), max_steps);
+      return std::make_unique<Adapter>(std::make_unique<PyComponent>(obj, what), max_steps,
+                                       goal_changes);
     else
       return std::make_unique<Adapter>(std::make_unique<PyComponent>(obj, what));
   };

@@ -120,6 +120,68 @@ class Sweeps(unittest.TestCase):
         summary = mapfbench.Sweep(plain).run(os.path.join(self.dir, "plain"), progress=False)
         self.assertEqual((summary["ran"], summary["failed"]), (1, 0))
 
+    def test_a_python_planner_that_takes_goal_changes_runs_lifelong(self):
+        class Greedy(mapfbench.OnlinePlanner):
+            """steps each agent into a free neighbour closer to its goal; goals via set_goals"""
+
+            def reset(self, instance):
+                self.map = instance.map
+                self.cur = instance.start_cells.tolist()
+                self.goals = instance.goal_cells.tolist()
+                self.calls = self.changed = 0
+
+            def set_goals(self, goals):
+                self.calls += 1
+                self.changed += sum(1 for a, g in zip(self.goals, goals.tolist()) if a != g)
+                self.goals = goals.tolist()
+
+            def d(self, a, c):
+                (gx, gy), (x, y) = self.map.xy(self.goals[a]), self.map.xy(c)
+                return abs(gx - x) + abs(gy - y)
+
+            def step(self):
+                occupied, nxt = set(self.cur), list(self.cur)
+                for a in range(len(nxt)):
+                    c = self.cur[a]
+                    best = min(self.map.neighbors(c), key=lambda v: (self.d(a, v), v))
+                    if self.d(a, best) < self.d(a, c) and best not in occupied:
+                        occupied.add(best)
+                        nxt[a] = best
+                self.cur = nxt
+                return nxt
+
+            def stats(self):
+                return {"set_goals_calls": self.calls, "goals_changed": self.changed}
+
+        class OneShot(Greedy):
+            set_goals = None  # no set_goals: a one-shot planner
+
+        lifelong = {"name": "py-lifelong", "maps": CONFIG["maps"], "agents": [12],
+                    "time_limit_s": 30, "lifelong": {"steps": 150, "tasks": {"seeds": [0]}},
+                    "planners": [{"planner": "py_greedy"}]}
+        with mapfbench.register("planner", "py_greedy", Greedy), \
+                mapfbench.register("planner", "py_oneshot", OneShot):
+            out = os.path.join(self.dir, "lifelong")
+            summary = mapfbench.Sweep(lifelong).run(out, progress=False)
+            self.assertEqual((summary["ran"], summary["failed"]), (1, 0))
+            [r] = read_jsonl(os.path.join(out, "results.jsonl"))
+            self.assertEqual((r["mode"], r["status"], r["steps"]), ("lifelong", "completed", 150))
+            self.assertTrue(r["valid"])
+            # Goals reach the planner before every step; a goal changes only after a finished
+            # errand (one-errand tasks), and the tasks got finished by following them.
+            self.assertEqual(r["stats"]["set_goals_calls"], 150)
+            self.assertGreater(r["tasks_finished"], 12)
+            self.assertGreater(r["stats"]["goals_changed"], 0)
+            self.assertLessEqual(r["stats"]["goals_changed"], r["errands_finished"])
+            self.assertAlmostEqual(r["throughput"], r["tasks_finished"] / 150)
+            refused = dict(lifelong, planners=[{"planner": "py_oneshot"}])
+            with self.assertRaisesRegex(mapfbench.Error, r"planners\[0\] \('py_oneshot'\): "
+                                                         r"planner 'py_oneshot' cannot run "
+                                                         r"lifelong MAPF: it is not an online "
+                                                         r"planner that accepts new goals "
+                                                         r"between steps$"):
+                mapfbench.Sweep(refused).run(os.path.join(self.dir, "no"), progress=False)
+
     def test_bad_configs_raise_the_cli_messages(self):
         with self.assertRaisesRegex(mapfbench.Error, r"^<sweep yaml>:2: unknown key 'agent' in "
                                                      r"the sweep configuration; accepted: "):
