@@ -12,6 +12,7 @@
 #include "apps/commands/command.hpp"
 #include "mapfbench/error.hpp"
 #include "mapfbench/harness/lacam_format.hpp"
+#include "mapfbench/harness/lifelong_problem.hpp"
 #include "mapfbench/harness/replay.hpp"
 #include "mapfbench/metrics.hpp"
 #include "mapfbench/validator.hpp"
@@ -46,6 +47,20 @@ void judge(const RenderOptions& o, const std::shared_ptr<const Grid>& grid, cons
            Replay& replay) {
   const int n = lr.solution.empty() ? lr.agents : int(lr.solution[0].size());
   std::optional<Instance> inst;
+  if (lr.lifelong && o.scen.empty()) {
+    // The goals line holds only the first goals; later ones came from the task stream.
+    replay.violation = check_moves(*grid, lr.solution);
+    if (!replay.violation && !lr.solution.empty() && lr.starts.size() == lr.solution[0].size())
+      for (size_t a = 0; a < lr.starts.size() && !replay.violation; ++a)
+        if (lr.solution[0][a] != lr.starts[a])
+          replay.violation = Violation{ViolationKind::wrong_start, 0, int(a), -1,
+                                       fmt::format("agent {} does not begin at its start", a)};
+    replay.verdict = fmt::format(
+        "moves valid: a lifelong run of {} agents over {} steps (goals change as tasks are "
+        "finished, so only the moves are checked)",
+        n, lr.solution.empty() ? 0 : lr.solution.size() - 1);
+    return;
+  }
   if (!o.scen.empty()) {
     inst = Instance::load(o.map, o.scen, o.agents > 0 ? o.agents : n);
   } else if (!lr.goals.empty() && lr.starts.size() == lr.goals.size()) {
@@ -92,7 +107,10 @@ const bool kRegistered = register_command(
       return [o]() {
         if (o->output.empty() && o->png.empty())
           throw Error("render: give --output FILE.html and/or --png FILE.png");
-        auto grid = std::make_shared<const Grid>(Grid::load(o->map));
+        // League of Robot Runners maps may hold 'E' (emitter) cells: read as free, as the
+        // lifelong runs that wrote the solution read them.
+        bool emitters = false;
+        auto grid = std::make_shared<const Grid>(load_lorr_map(o->map, emitters));
         const LacamResult lr = load_lacam(o->solution, *grid);
         Replay replay;
         replay.grid = grid;

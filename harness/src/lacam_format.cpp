@@ -216,6 +216,8 @@ LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& so
       if (!parse_config(value, grid, c, why)) throw Error(source, lines.line_number(), why);
     } else if (key == "solution") {
       in_solution = true;
+    } else if (key == "lifelong") {
+      r.lifelong = number(value, key, ParamRange<int64_t>()) != 0;
     }
     // Other keys (LaCAM3 writes a few more, e.g. checkpoints) are informational: skipped.
   }

@@ -117,7 +117,8 @@ struct CellChecker {
   }
 };
 
-// The map file with 'E' (emitter) cells read as free cells, as the start kit treats them.
+}  // namespace
+
 Grid load_lorr_map(const std::string& path, bool& had_emitters) {
   std::string text = read_text(path, "map file");
   // Rows start after the four header lines; header words hold no capital E.
@@ -136,8 +137,6 @@ Grid load_lorr_map(const std::string& path, bool& had_emitters) {
   std::istringstream in(text);
   return Grid::parse(in, path);
 }
-
-}  // namespace
 
 LifelongInstance load_lorr_problem(const std::string& json_path, int agents) {
   const std::string text = read_text(json_path, "problem file");

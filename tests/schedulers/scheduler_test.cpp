@@ -1,6 +1,10 @@
 // The task schedulers: what each one picks on small, hand-checked situations.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <limits>
+#include <random>
+
 #include "mapfbench/registry.hpp"
 #include "mapfbench/task_scheduler.hpp"
 #include "tests/test_support.hpp"
@@ -80,6 +84,74 @@ TEST(Schedulers, MoreFreeAgentsThanTasks) {
   out.clear();
   make("fcfs")->assign(s.state(), out);
   EXPECT_EQ(pairs(out), (std::vector<std::pair<int, int>>{{1, 0}}));
+}
+
+// The rule itself, every free agent against every open task: what the bucketed search in the
+// greedy scheduler must reproduce exactly.
+std::vector<std::pair<int, int>> greedy_by_the_rule(const Grid& g, const SchedulingState& s,
+                                                    bool whole_task) {
+  auto md = [&](int32_t a, int32_t b) {
+    return std::abs(g.x(a) - g.x(b)) + std::abs(g.y(a) - g.y(b));
+  };
+  std::vector<char> taken(s.open_tasks.size(), 0);
+  std::vector<std::pair<int, int>> out;
+  for (const int a : s.free_agents) {
+    int best = std::numeric_limits<int>::max(), pick = -1;
+    for (size_t k = 0; k < s.open_tasks.size(); ++k) {
+      if (taken[k]) continue;
+      const auto e = s.open_tasks[k].errands;
+      int d = md(s.positions[size_t(a)], e[0]);
+      if (whole_task)
+        for (size_t i = 1; i < e.size(); ++i) d += md(e[i - 1], e[i]);
+      if (d < best) best = d, pick = int(k);
+    }
+    if (pick < 0) break;
+    taken[size_t(pick)] = 1;
+    out.emplace_back(a, pick);
+  }
+  return out;
+}
+
+TEST(Schedulers, GreedyPicksWhatComparingEveryTaskWouldPick) {
+  std::mt19937 rng(7);
+  for (int round = 0; round < 300; ++round) {
+    // Maps from a corridor to wide ones; few tasks on a big map (sparse buckets), many on a
+    // small one (crowded buckets, many ties), more free agents than tasks and fewer.
+    const int w = 1 + int(rng() % 90), h = 1 + int(rng() % 60);
+    const auto grid =
+        testing::grid_from_rows(std::vector<std::string>(size_t(h), std::string(size_t(w), '.')));
+    const int cells = w * h;
+    const int n = 1 + int(rng() % 60), m = 1 + int(rng() % 80);
+    Config positions(static_cast<size_t>(n));
+    for (auto& c : positions) c = int32_t(rng() % uint32_t(cells));
+    std::vector<int> free_agents;
+    for (int a = 0; a < n; ++a)
+      if (rng() % 3 != 0) free_agents.push_back(a);
+    std::shuffle(free_agents.begin(), free_agents.end(), rng);
+    std::vector<std::vector<int32_t>> errands(static_cast<size_t>(m));
+    for (auto& e : errands) {
+      e.resize(1 + rng() % 3);
+      for (auto& c : e) c = int32_t(rng() % uint32_t(std::min(cells, 1 + int(rng() % 40))));
+    }
+    std::vector<OpenTask> open;
+    for (int k = 0; k < m; ++k) open.push_back({k, 0, errands[size_t(k)]});
+    SchedulingState st;
+    st.grid = grid.get();
+    st.positions = positions;
+    st.free_agents = free_agents;
+    st.open_tasks = open;
+    for (const bool whole : {false, true}) {
+      auto sched = make("greedy", {{"whole_task", whole ? "true" : "false"}});
+      std::vector<TaskAssignment> out;
+      sched->assign(st, out);
+      ASSERT_EQ(pairs(out), greedy_by_the_rule(*grid, st, whole))
+          << "round " << round << ", " << w << " x " << h << ", " << n << " agents, " << m
+          << " tasks, whole_task " << whole;
+      out.clear();
+      sched->assign(st, out);  // again with the same object: nothing stale from the last step
+      ASSERT_EQ(pairs(out), greedy_by_the_rule(*grid, st, whole)) << "round " << round;
+    }
+  }
 }
 
 }  // namespace

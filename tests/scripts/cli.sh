@@ -217,6 +217,20 @@ grep -q '"delays: delayConfig' "$tmp/out" || fail "lifelong: the delay note is m
   fail "lifelong --output: not 61 configurations"
 [[ "$(wc -l <"$tmp/events.jsonl")" == "$(json_field errands_finished)" ]] ||
   fail "lifelong --events: not one line per finished errand"
+# The solution replays in `mapfbench render` (the LoRR map's 'E' cells read as free): the moves are
+# checked, the goals are not (they change as tasks are finished); a broken move is still caught.
+tiny_map=tests/data/lifelong/tiny.domain/maps/tiny-8-6.map
+run 0 "$bin" render --map "$tiny_map" --solution "$tmp/lifelong.txt" --output "$tmp/lifelong.html"
+grep -q '^moves valid: a lifelong run of 4 agents over 60 steps' "$tmp/out" ||
+  fail "render of a lifelong solution: $(cat "$tmp/out")"
+"$py" -c "
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+first = next(l for l in lines if l.startswith('0:'))
+print('\n'.join(('30:' + first[2:]) if l.startswith('30:') else l for l in lines))" \
+  "$tmp/lifelong.txt" >"$tmp/lifelong-broken.txt"
+run 1 "$bin" render --map "$tiny_map" --solution "$tmp/lifelong-broken.txt" --output "$tmp/b.html"
+grep -q '^invalid: ' "$tmp/out" || fail "render missed the broken lifelong move: $(cat "$tmp/out")"
 run 0 "$bin" lifelong --map tests/data/corridor.map --agents 2 --tasks-seed 3 --planner pibt --steps 30
 [[ "$(json_field tasks_seed)" == "3" && "$(json_field agents)" == "2" ]] ||
   fail "lifelong --map: tasks_seed/agents not recorded"

@@ -28,6 +28,9 @@ struct LacamResult {
   // False for a bare solution (lines `t:(x,y),...` only, which mapf-visualizer also reads):
   // then every other field is unknown (0 or empty).
   bool has_header = true;
+  // `lifelong=1` (mapfbench lifelong --output): goals change as tasks are finished, and
+  // `goals` holds only the first ones.
+  bool lifelong = false;
 };
 
 // Fills agents/map_file/starts/goals/soc/makespan/bounds from the instance and solution.

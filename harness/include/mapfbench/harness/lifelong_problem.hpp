@@ -19,6 +19,10 @@ namespace mapfbench {
 // free ones, keys we do not know) is listed in the instance's notes, never dropped silently.
 LifelongInstance load_lorr_problem(const std::string& json_path, int agents = 0);
 
+// A map as League of Robot Runners problems give it: a MovingAI map whose 'E' (emitter) cells
+// are read as free cells, as the start kit treats them; `had_emitters` says whether it had any.
+Grid load_lorr_map(const std::string& path, bool& had_emitters);
+
 // A random lifelong instance on `grid`: `agents` distinct random starts and `tasks` tasks of
 // `errands` random errands each, all in the map's largest connected component, a pure function
 // of `seed`; floor(reveal x agents) tasks open at once (at least 1).
