@@ -8,4 +8,5 @@ step_time_limit_ms: 100
 planners:
   - planner: fhhf
   - planner: pibt
+  - planner: fhhf_plus
   - planner: windowed
