@@ -41,8 +41,8 @@ const std::map<std::string, size_t> kRuns = {
     {"quality/quality-ablation-random-64.yaml", 12},
     {"suite/movingai-all.yaml", 3600},
     // LORR_DIR is the tests' own tiny problem folder here (one problem).
-    {"lifelong/lorr.yaml", 3},
-    {"lifelong/warehouse.yaml", 9},
+    {"lifelong/lorr.yaml", 4},
+    {"lifelong/warehouse.yaml", 12},
     {"lifelong/quick.yaml", 18},
     {"bench/cold-start.yaml", 60},
     {"bench/cold-start-process.yaml", 60},
