@@ -1,4 +1,5 @@
-// Reverse Resumable A* per agent (Silver, AIIDE 2005), re-aimed at each query cell.
+// Reverse Resumable A* per agent (Silver, AIIDE 2005), re-aimed at each query cell, with a small
+// forward search in front of the re-aiming.
 #include "planners/fhhf/distance_oracle.hpp"
 
 #include <sys/mman.h>
@@ -24,6 +25,11 @@ constexpr int kCellBits = 22;
 constexpr int kGBits = 20;
 constexpr int32_t kNearTarget = 3;
 constexpr size_t kReaimOpenMin = 4096;
+// The local forward search: tried once the agent's search has an open list at least this long
+// (below it, re-aiming is as cheap), and given up after this many expansions. A query next to
+// the cells an agent's search has closed (an agent pushed off its path) needs a handful.
+constexpr size_t kLocalOpenMin = 32;
+constexpr int kLocalBudget = 96;
 // Landmarks are kept only when the true distances from them exceed Manhattan by more than this
 // factor on average (1.0: empty maps and warehouses; 1.05: Berlin_1_256; 4: mazes).
 constexpr double kLandmarkGain = 1.02;
@@ -35,6 +41,62 @@ uint64_t pack(int32_t f, int32_t g, int32_t cell) {
 }
 int32_t unpack_cell(uint64_t key) { return int32_t(key & kCellMask); }
 int32_t unpack_g(uint64_t key) { return int32_t(kGMask - ((key >> kCellBits) & kGMask)); }
+// An open cell's g (without the exact mark), or -1 for new and closed cells.
+int32_t open_g(int32_t v) { return v >= 0 ? v & ~DistanceOracle::kExact : -1; }
+
+// Scratch of the local forward search, one per thread (queries of one agent come from one thread
+// at a time, and the search leaves nothing behind): a node array, a cell -> node index with
+// generation stamps instead of clearing, a heap, and the candidate answers ("terminals").
+struct LocalScratch {
+  static constexpr uint32_t kSlots = 1024;  // > 4 * kLocalBudget + 1 nodes, at half load
+  struct Node {
+    int32_t cell;
+    int32_t g;
+    int32_t parent;
+    bool done;
+  };
+  struct Terminal {
+    int32_t node;   // last node of the path from the queried cell
+    int32_t extra;  // an open cell after it whose upper bound closes the path, or -1
+    int32_t total;
+  };
+  std::vector<Node> nodes;
+  std::vector<Terminal> terminals;
+  std::vector<uint64_t> heap;  // (f << 32) | (regular << 31) | index: terminals first on ties
+  std::vector<int32_t> index_cell = std::vector<int32_t>(kSlots);
+  std::vector<int32_t> index_node = std::vector<int32_t>(kSlots);
+  std::vector<uint32_t> stamp = std::vector<uint32_t>(kSlots, 0);
+  uint32_t gen = 0;
+
+  void reset() {
+    nodes.clear();
+    terminals.clear();
+    heap.clear();
+    if (++gen == 0) {
+      std::fill(stamp.begin(), stamp.end(), 0);
+      gen = 1;
+    }
+  }
+  // The node of `cell`, created (g = -1) when new; -1 when the index is full.
+  int32_t node(int32_t cell) {
+    uint32_t i = hash_cell(cell) & (kSlots - 1);
+    while (stamp[i] == gen) {
+      if (index_cell[i] == cell) return index_node[i];
+      i = (i + 1) & (kSlots - 1);
+    }
+    if (nodes.size() * 2 >= kSlots) return -1;
+    stamp[i] = gen;
+    index_cell[i] = cell;
+    index_node[i] = int32_t(nodes.size());
+    nodes.push_back({cell, -1, -1, false});
+    return index_node[i];
+  }
+  void push(int32_t f, bool regular, int32_t index) {
+    heap.push_back((uint64_t(uint32_t(f)) << 32) | (uint64_t(regular) << 31) | uint64_t(index));
+    std::push_heap(heap.begin(), heap.end(), std::greater<>{});
+  }
+};
+thread_local LocalScratch local_scratch;
 
 }  // namespace
 
@@ -177,6 +239,7 @@ int32_t DistanceOracle::known(const Search& s, int32_t cell) const {
   if (v == nullptr) return s.exhausted ? kInf : -1;
   if (*v <= kClosed0) return kClosed0 - *v;
   if (*v >= 0) {
+    if (*v & kExact) return *v & ~kExact;
     // An open cell's g is an upper bound; each closed neighbour m gives the lower bound
     // d(m) - 1. When they meet, g is exact and no search (nor re-aiming) is needed: the common
     // case for the cells next to an agent's path.
@@ -193,6 +256,104 @@ int32_t DistanceOracle::known(const Search& s, int32_t cell) const {
   return s.exhausted ? kInf : -1;
 }
 
+int32_t DistanceOracle::known_and_mark(Search& s, int32_t cell) {
+  const int32_t d = known(s, cell);
+  if (d >= 0 && d != kInf) {
+    // known() found the slot (a known finite distance has one); `s` is ours, so writable.
+    int32_t* v = const_cast<int32_t*>(find(s, cell));
+    if (*v >= 0) *v |= kExact;
+  }
+  return d;
+}
+
+void DistanceOracle::store_exact(Search& s, int32_t cell, int32_t d) {
+  int32_t* v = slot(s, cell);
+  if (*v <= kClosed0 || (*v >= 0 && (*v & kExact))) return;
+  if (*v == d) {  // its open entry already carries d
+    *v |= kExact;
+    return;
+  }
+  // New, or open with a larger upper bound: a real path of length d, so an open entry with g = d
+  // keeps the reverse search exact (it would have found the same g on reaching the cell).
+  *v = d | kExact;
+  s.open.push_back(pack(d + heuristic(cell, s.target), d, cell));
+  std::push_heap(s.open.begin(), s.open.end(), std::greater<>{});
+}
+
+// Every path from `cell` to the goal (which is closed) enters the set of cells with an exact
+// distance somewhere, so d(cell) = min over exact cells m of (steps to m outside the set) + d(m).
+// A* from `cell` with the heuristic toward the goal (consistent, a lower bound on the rest) over
+// the other cells finds that minimum; an open cell's g (a real path's length) closes a candidate
+// path too. Candidates ("terminals") are exact totals, so the first one popped is optimal. The
+// cells on the path found have exact distances as well (d minus the steps to them): stored.
+int32_t DistanceOracle::local_search(Search& s, int32_t cell) {
+  LocalScratch& w = local_scratch;
+  w.reset();
+  // Exact distance of a cell (-1: none) and an open cell's upper bound (-1: none), one probe.
+  auto look = [&](int32_t c, int32_t& upper) {
+    upper = -1;
+    const int32_t* v = find(s, c);
+    if (v == nullptr) return -1;
+    if (*v <= kClosed0) return kClosed0 - *v;
+    if (*v >= 0) {
+      if (*v & kExact) return *v & ~kExact;
+      upper = *v;
+    }
+    return -1;
+  };
+  auto terminal = [&](int32_t node, int32_t extra, int32_t total) {
+    w.terminals.push_back({node, extra, total});
+    w.push(total, false, int32_t(w.terminals.size() - 1));
+  };
+  const int32_t start = w.node(cell);
+  w.nodes[size_t(start)].g = 0;
+  w.push(heuristic(cell, s.goal), true, start);
+  if (int32_t upper; look(cell, upper) < 0 && upper >= 0) terminal(start, -1, upper);
+  int expansions = 0;
+  while (!w.heap.empty()) {
+    std::pop_heap(w.heap.begin(), w.heap.end(), std::greater<>{});
+    const uint64_t key = w.heap.back();
+    w.heap.pop_back();
+    const int32_t index = int32_t(key & 0x7fffffffu);
+    if (((key >> 31) & 1u) == 0) {
+      const LocalScratch::Terminal t = w.terminals[size_t(index)];
+      s.local_expanded += expansions;
+      ++s.local_answers;
+      if (t.extra >= 0) store_exact(s, t.extra, t.total - w.nodes[size_t(t.node)].g - 1);
+      for (int32_t n = t.node; n >= 0; n = w.nodes[size_t(n)].parent)
+        store_exact(s, w.nodes[size_t(n)].cell, t.total - w.nodes[size_t(n)].g);
+      return t.total;
+    }
+    LocalScratch::Node& u = w.nodes[size_t(index)];
+    if (u.done) continue;
+    u.done = true;
+    if (++expansions > kLocalBudget) break;
+    const int32_t g = u.g, c = u.cell;
+    for (int32_t n : grid_->neighbors(c)) {
+      int32_t upper;
+      if (const int32_t e = look(n, upper); e >= 0) {
+        terminal(index, -1, g + 1 + e);
+        continue;
+      }
+      if (upper >= 0) terminal(index, n, g + 1 + upper);
+      const int32_t m = w.node(n);  // `u` may dangle from here on
+      if (m < 0) {
+        expansions = kLocalBudget + 1;
+        break;
+      }
+      LocalScratch::Node& next = w.nodes[size_t(m)];
+      if (next.g < 0 || g + 1 < next.g) {
+        next.g = g + 1;
+        next.parent = index;
+        w.push(g + 1 + heuristic(n, s.goal), true, m);
+      }
+    }
+    if (expansions > kLocalBudget) break;
+  }
+  s.local_expanded += expansions;
+  return -1;  // over budget (or no exact cell reachable: the reverse search decides)
+}
+
 int32_t DistanceOracle::peek(int agent, int32_t cell) const {
   const Search& s = searches_[size_t(agent)];
   return s.table == nullptr ? -1 : known(s, cell);
@@ -203,7 +364,7 @@ void DistanceOracle::retarget(Search& s, int32_t target) {
   size_t k = 0;
   for (const uint64_t key : s.open) {
     const int32_t c = unpack_cell(key), g = unpack_g(key);
-    if (*find(s, c) != g) continue;
+    if (open_g(*find(s, c)) != g) continue;
     s.open[k++] = pack(g + heuristic(c, target), g, c);
   }
   s.open.resize(k);
@@ -214,8 +375,10 @@ void DistanceOracle::retarget(Search& s, int32_t target) {
 int32_t DistanceOracle::get(int agent, int32_t cell) {
   Search& s = searches_[size_t(agent)];
   if (s.table == nullptr) init(agent, s, goals_[size_t(agent)]);
-  if (const int32_t d = known(s, cell); d >= 0) return d;
+  if (const int32_t d = known_and_mark(s, cell); d >= 0) return d;
   if (s.exhausted) return kInf;
+  if (s.target != cell && s.expanded > 0 && s.open.size() >= kLocalOpenMin)
+    if (const int32_t d = local_search(s, cell); d >= 0) return d;
   // Re-aiming costs O(open list); once the open list is large, a query within a few cells of
   // the current target is cheaper to answer under the old ordering (any consistent heuristic
   // keeps closed distances exact). Small open lists (the first step) are always re-aimed: right
@@ -229,12 +392,12 @@ int32_t DistanceOracle::get(int agent, int32_t cell) {
     s.open.pop_back();
     const int32_t c = unpack_cell(key), g = unpack_g(key);
     int32_t* v = slot(s, c);
-    if (*v != g) continue;  // stale
+    if (open_g(*v) != g) continue;  // stale
     *v = kClosed0 - g;
     ++s.expanded;
     for (int32_t n : grid_->neighbors(c)) {
       int32_t* w = slot(s, n);  // may rehash: `v` is not used below
-      if (*w == kNew || (*w >= 0 && *w > g + 1)) {
+      if (*w == kNew || open_g(*w) > g + 1) {
         *w = g + 1;
         s.open.push_back(pack(g + 1 + heuristic(n, cell), g + 1, n));
         std::push_heap(s.open.begin(), s.open.end(), std::greater<>{});
@@ -249,6 +412,18 @@ int32_t DistanceOracle::get(int agent, int32_t cell) {
 int64_t DistanceOracle::total_expansions() const {
   int64_t sum = retired_expansions_;
   for (const Search& s : searches_) sum += s.expanded;
+  return sum;
+}
+
+int64_t DistanceOracle::local_answers() const {
+  int64_t sum = retired_local_answers_;
+  for (const Search& s : searches_) sum += s.local_answers;
+  return sum;
+}
+
+int64_t DistanceOracle::local_expansions() const {
+  int64_t sum = retired_local_expanded_;
+  for (const Search& s : searches_) sum += s.local_expanded;
   return sum;
 }
 

@@ -9,6 +9,13 @@
 // any consistent heuristic at pop time, so the search may be re-aimed at each new query cell
 // (the open list is re-keyed) and closed distances stay exact.
 //
+// Re-keying costs O(open list), and at thousands of agents that was most of a step: a query far
+// from the last target is first answered by a small forward search from the queried cell to the
+// cells whose distance is already exact (see local_search), under a fixed expansion budget (not
+// time, so answers and costs are the same at any thread count); only when that budget runs out
+// is the reverse search re-aimed. Distances found that way are stored in the agent's table as
+// open cells proven exact, so they and the reverse search stay consistent.
+//
 // The heuristic is computed once per map, not per agent: the larger of the Manhattan distance
 // and a differential heuristic over a few landmarks (|d(L, u) - d(L, v)| <= d(u, v) for every
 // landmark L, by the triangle inequality; consistent, so the searches stay exact). Landmarks are
@@ -33,6 +40,9 @@ namespace mapfbench::fhhf {
 
 class DistanceOracle final : public Distances {
  public:
+  // Slot value flag: an open cell whose g is proven exact.
+  static constexpr int32_t kExact = int32_t(1) << 30;
+
   // `landmarks`: how many landmarks the heuristic uses (0: Manhattan only).
   DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks = 8);
 
@@ -46,6 +56,9 @@ class DistanceOracle final : public Distances {
   int num_landmarks() const { return num_landmarks_; }
   int64_t expansions(int agent) const { return searches_[size_t(agent)].expanded; }
   int64_t total_expansions() const;
+  // Queries answered by the local forward search instead of re-aiming, and its expansions.
+  int64_t local_answers() const;
+  int64_t local_expansions() const;
 
   // Lifelong MAPF: the agent heads for `goal` from now on (called between steps, from one
   // thread). Its search for the old goal is kept in a cache per goal cell (least recently used
@@ -60,8 +73,9 @@ class DistanceOracle final : public Distances {
  private:
   struct Slot {
     int32_t key;  // cell, -1: empty
-    int32_t val;  // g >= 0 while open, -2 - g once closed, -1 just inserted
+    int32_t val;  // g >= 0 while open (| kExact once proven exact), -2 - g closed, -1 new
   };
+
   // One agent's search. Cell -> value in an open-addressing table, so an agent costs memory in
   // proportion to what it explored, not to the map. The open list is a binary min-heap of
   // packed keys (f, then deeper g first, then cell), deleted lazily: an entry is stale when the
@@ -77,6 +91,8 @@ class DistanceOracle final : public Distances {
     int32_t goal = -1;
     bool exhausted = false;
     int64_t expanded = 0;
+    int64_t local_answers = 0;
+    int64_t local_expanded = 0;
   };
 
   void init(int agent, Search& s, int32_t goal);
@@ -85,6 +101,13 @@ class DistanceOracle final : public Distances {
   void grow(Search& s);
   void retarget(Search& s, int32_t target);
   int32_t known(const Search& s, int32_t cell) const;  // exact without searching, or -1
+  // As known, and remembers an open cell it proved exact (one probe next time).
+  int32_t known_and_mark(Search& s, int32_t cell);
+  // The exact distance of `cell` by a forward search to the exact cells, or -1 when it needs
+  // more than a fixed number of expansions. Stores what it proves (see the header comment).
+  int32_t local_search(Search& s, int32_t cell);
+  // `cell` has exact distance d: mark it so, keeping the reverse search's open list complete.
+  void store_exact(Search& s, int32_t cell, int32_t d);
   int32_t manhattan(int32_t a, int32_t b) const {
     return std::abs(x_[size_t(a)] - x_[size_t(b)]) + std::abs(y_[size_t(a)] - y_[size_t(b)]);
   }
@@ -121,6 +144,7 @@ class DistanceOracle final : public Distances {
   struct GoalCache;
   std::shared_ptr<GoalCache> goal_cache_;
   int64_t retired_expansions_ = 0;
+  int64_t retired_local_answers_ = 0, retired_local_expanded_ = 0;
 };
 
 }  // namespace mapfbench::fhhf

@@ -35,6 +35,9 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
   const int32_t old_goal = goals_[size_t(agent)];
   retired_expansions_ += s.expanded;
   s.expanded = 0;
+  retired_local_answers_ += s.local_answers;
+  retired_local_expanded_ += s.local_expanded;
+  s.local_answers = s.local_expanded = 0;
   if (s.table != nullptr && !cache.by_goal.count(old_goal)) {
     // The agent's first table is a slice of the shared slab, which stays the agent's: a cached
     // search owns its table.

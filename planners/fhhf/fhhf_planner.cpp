@@ -476,6 +476,8 @@ Json FhhfPlanner::stats() const {
   j["refiner"] = refiner_->stats();
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;
   j["distance_landmarks"] = dist_ ? dist_->num_landmarks() : 0;
+  j["distance_local_answers"] = dist_ ? dist_->local_answers() : 0;
+  j["distance_local_expansions"] = dist_ ? dist_->local_expansions() : 0;
   if (dist_ && dist_->goal_cache_hits() > 0) j["goal_cache_hits"] = dist_->goal_cache_hits();
   return j;
 }

@@ -62,6 +62,41 @@ TEST(FhhfDistanceOracle, LandmarksCutTheExpansionsOnAMaze) {
   EXPECT_LT(landmarks.expansions(0), manhattan.expansions(0));
 }
 
+// What FHHF asks after an agent's first query: cells around where it stands, a few steps off the
+// path its search closed. Most are answered by the local forward search (no re-aiming), and the
+// answers, and what they leave in the agent's table, stay exact: later queries (of any kind)
+// still match the BFS.
+TEST(FhhfDistanceOracle, LocalAnswersAroundTheStartAreExact) {
+  for (uint64_t seed : {4u, 5u}) {
+    const Instance inst = testing::random_instance(64, 64, 0.2, 30, seed);
+    const Grid& g = *inst.grid;
+    DistanceOracle oracle(g, inst.goals);
+    DistanceTable bfs(g, inst.goals);
+    SplitMix64 rng(seed);
+    for (int a = 0; a < inst.num_agents(); ++a) {
+      const int32_t s = inst.starts[size_t(a)];
+      ASSERT_EQ(oracle.get(a, s), bfs.get(a, s));
+      for (int q = 0; q < 60; ++q) {
+        const int dx = int(rng.below(13)) - 6, dy = int(rng.below(13)) - 6;
+        const int x = g.x(s) + dx, y = g.y(s) + dy;
+        if (!g.inside(x, y)) continue;
+        const int32_t c = g.id(x, y);
+        if (!g.passable(c)) continue;
+        EXPECT_EQ(oracle.get(a, c), bfs.get(a, c)) << "seed " << seed << " agent " << a;
+        EXPECT_EQ(oracle.peek(a, c), bfs.get(a, c));
+      }
+      for (int q = 0; q < 40; ++q) {  // then anywhere: the reverse search resumes exactly
+        const int32_t c = int32_t(rng.below(uint64_t(g.size())));
+        if (g.passable(c)) {
+          EXPECT_EQ(oracle.get(a, c), bfs.get(a, c));
+        }
+      }
+    }
+    EXPECT_GT(oracle.local_answers(), 100) << "seed " << seed;
+    EXPECT_GT(oracle.local_expansions(), 0);
+  }
+}
+
 TEST(FhhfDistanceOracle, ExploresFarLessThanBfsForOneQuery) {
   const Instance inst = testing::random_instance(64, 64, 0.1, 50, 7);
   DistanceOracle oracle(*inst.grid, inst.goals);
