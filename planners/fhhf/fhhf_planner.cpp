@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <numeric>
 
 #include "mapfbench/parallel.hpp"
@@ -65,6 +66,13 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
           "giant group: the step is then one PIBT step over them with the committed agents' "
           "first steps fixed (0: never). Above the paper's densities",
           at_least(0))),
+      stall_steps_(params.get<int>(
+          "stall_steps", 30,
+          "when the sum of the agents' goal distances has not reached a new minimum for this "
+          "many steps, the one-step PIBT fallback takes control (for fallback_hold steps): the "
+          "receding horizon can oscillate forever, e.g. two agents behind a line of agents "
+          "resting on their goals (0: never)",
+          at_least(0))),
       landmarks_(params.get<int>(
           "landmarks", 8,
           "landmarks of the distance oracle's heuristic (one BFS each, once per run; 0: "
@@ -103,6 +111,8 @@ void FhhfPlanner::reset(const Instance& instance) {
   next_.assign(size_t(n), 0);
   t_ = 0;
   hold_ = 0;
+  best_distance_sum_ = std::numeric_limits<int64_t>::max();
+  stalled_ = 0;
   pibt_step_ms_ = -1;
   // Nothing map-sized per agent here: the oracle searches only when queried (inside the
   // TNBE clock, in parallel, during the first individual planning).
@@ -160,6 +170,7 @@ const Config& FhhfPlanner::step(const Budget& budget) {
   std::array<double, kNumStages> ms{};
   auto t0 = Clock::now();
   priorities_.advance(current_, goals_);
+  watch_progress();
   if (hold_ > 0) return finish_step(t0, ms, kHeld);
   const StageContext ctx = context();
   plan_individually(ctx);  // ①
@@ -182,6 +193,25 @@ const Config& FhhfPlanner::step(const Budget& budget) {
   ms[kMerge] = ms_since(t0);
   record_stage_times(ms);
   return current_;
+}
+
+// Livelock guard, before the stages: progress is a new minimum of the sum of the agents' goal
+// distances (every agent's own distance can rise and fall while they make way for each other;
+// the sum reaching a new minimum is what an oscillation never does). Cheap: the distances of
+// the cells the agents stand on are known to the oracle.
+void FhhfPlanner::watch_progress() {
+  if (stall_steps_ == 0) return;
+  int64_t sum = 0;
+  for (size_t a = 0; a < current_.size(); ++a) sum += dist_->get(int(a), current_[a]);
+  if (sum < best_distance_sum_) {
+    best_distance_sum_ = sum;
+    stalled_ = 0;
+    return;
+  }
+  if (++stalled_ < stall_steps_ || hold_ > 0) return;
+  ++totals_.stall_fallbacks;
+  stalled_ = 0;
+  hold_ = fallback_hold_ < 0 ? horizon_ : fallback_hold_;
 }
 
 // ① Individual H-step plans, in parallel over agents.
@@ -468,6 +498,7 @@ Json FhhfPlanner::stats() const {
   j["commit_conflicts"] = totals_.commit_conflicts;
   j["fallbacks"] = totals_.fallbacks;
   j["fallback_held_steps"] = totals_.held_steps;
+  j["stall_fallbacks"] = totals_.stall_fallbacks;
   j["dense_steps"] = totals_.dense_steps;
   j["dense_unconstrained_steps"] = totals_.dense_unconstrained;
   j["deadline_fallbacks"] = totals_.deadline_fallbacks;

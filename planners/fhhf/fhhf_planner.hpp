@@ -47,6 +47,7 @@ class FhhfPlanner final : public OnlinePlanner {
 
   StageContext context();
   // The stages of one step, in the paper's order.
+  void watch_progress();  // before ①: hands a stalled run to the fallback (not the paper's)
   void plan_individually(const StageContext& ctx);                   // ①
   void commit_conflict_free(const StageContext& ctx);                // ②
   void replan_around_committed(const StageContext& ctx);             // ②, one round
@@ -79,6 +80,7 @@ class FhhfPlanner final : public OnlinePlanner {
   bool fallback_swap_;
   int fallback_hold_;
   int dense_agents_;
+  int stall_steps_;
   int landmarks_;
   std::unique_ptr<IndividualPlanner> individual_;
   std::unique_ptr<IndividualPlanner> replanner_;  // stage-2 replanning around committed agents
@@ -94,8 +96,10 @@ class FhhfPlanner final : public OnlinePlanner {
   Config current_;
   Config next_;
   int t_ = 0;
-  int hold_ = 0;              // steps the fallback keeps control for
-  bool dense_ = false;        // this step's conflicts percolated (stage ②)
+  int hold_ = 0;                   // steps the fallback keeps control for
+  int64_t best_distance_sum_ = 0;  // lowest sum of goal distances so far (watch_progress)
+  int stalled_ = 0;                // steps since it was reached
+  bool dense_ = false;             // this step's conflicts percolated (stage ②)
   double pibt_step_ms_ = -1;  // recent cost of one PIBT step over everyone (only read by late())
   std::optional<DistanceOracle> dist_;
   std::optional<kernels::PibtKernel> kernel_;  // the fallback's
@@ -129,6 +133,7 @@ class FhhfPlanner final : public OnlinePlanner {
     int64_t commit_conflicts = 0;     // solved groups that clashed with an earlier group
     int64_t fallbacks = 0;            // steps the stages gave up, taken by the PIBT fallback
     int64_t held_steps = 0;           // steps after those that it kept control (fallback_hold)
+    int64_t stall_fallbacks = 0;      // times the livelock guard handed control to it
     int64_t dense_steps = 0;          // steps whose conflicts percolated (dense_agents)
     int64_t dense_unconstrained = 0;  // of those, PIBT without the committed agents' steps
     int64_t deadline_fallbacks = 0;   // steps cut short by the per-step time limit (late())

@@ -92,6 +92,27 @@ TEST(FhhfScenario, CorridorDeadlockIsResolvedByTheCongestionModule) {
   EXPECT_GT(fallback_only.result.stats["fallback_held_steps"].get<int>(), 0);
 }
 
+TEST(FhhfScenario, ARunThatStopsProgressingIsHandedToTheFallback) {
+  // Two agents that must swap in a dead-end corridor: impossible, so the sum of goal distances
+  // never reaches a new minimum after the first steps. (At 10,000 agents on
+  // warehouse-20-40-10-2-2 the same happened to a solvable run: two agents behind agents resting
+  // on their goals swapped cells forever while every group plan "progressed" over its horizon.)
+  // The livelock guard hands control to the PIBT fallback every stall_steps such steps; the run
+  // still ends as failed at its step limit, with every step valid.
+  auto grid = grid_from_rows({"....."});
+  const Instance inst = make_instance(grid, {{0, 0}, {1, 0}}, {{1, 0}, {0, 0}});
+  const auto guarded =
+      run_fhhf(inst, {{"horizon", "3"}, {"stall_steps", "5"}, {"max_steps", "100"}});
+  EXPECT_EQ(guarded.result.status, Status::failed);
+  const int handed = guarded.result.stats["stall_fallbacks"].get<int>();
+  EXPECT_GE(handed, 100 / (5 + 3) - 1) << guarded.result.stats.dump();
+  TransitionChecker checker(*grid);
+  for (size_t t = 0; t + 1 < guarded.result.solution.size(); ++t)
+    ASSERT_FALSE(checker.check(guarded.result.solution[t], guarded.result.solution[t + 1], int(t)));
+  const auto off = run_fhhf(inst, {{"horizon", "3"}, {"stall_steps", "0"}, {"max_steps", "100"}});
+  EXPECT_EQ(off.result.stats["stall_fallbacks"].get<int>(), 0);
+}
+
 TEST(FhhfScenario, OneWideAislesDoNotLivelock) {
   // Shelves with one-wide aisles (warehouse-10-20-10-2-1 in miniature). Two agents that must
   // change order in an aisle can only do so at a junction; plain PIBT pushes them back and forth,
