@@ -64,6 +64,8 @@ def run_ours(args, planner, mp, scen, n, sets):
            "--time-limit", str(args.time_limit), "--seed", str(args.seed)]
     for kv in sets:
         cmd += ["--set", kv]
+    if args.no_warmup:
+        cmd += ["--no-warmup"]
     if args.step_time_limit and planner.startswith("fhhf"):
         cmd += ["--step-time-limit", str(args.step_time_limit)]
     p = subprocess.run(cmd, capture_output=True, text=True)
@@ -246,6 +248,9 @@ def main():
     ap.add_argument("--time-limit", type=float, default=0)
     ap.add_argument("--step-time-limit", type=float, default=0, help="ms, fhhf runs only")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--no-warmup", action="store_true",
+                    help="cold starts (no untimed warm-up solve): halves the time of a sweep "
+                         "that asks only whether a planner solves")
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
     if args.mode == "tables":
