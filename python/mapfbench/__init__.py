@@ -27,14 +27,16 @@ else:
 _CORE_NAMES = (
     "Error", "InvalidSolution", "Map", "Scenario", "Instance", "Violation", "SolveResult",
     "load_map", "load_scenario", "solve", "validate", "find_violation", "planners", "components",
-    "catalog", "Sweep", "register", "unregister", "registered", "Registration", "git_revision",
+    "catalog", "Sweep", "lifelong", "LifelongResult", "register", "unregister", "registered",
+    "Registration", "git_revision",
 )
 
 if _core is not None:
     from mapfbench._core import Error, Instance, Map, Scenario, Violation  # noqa: F401
     from mapfbench._core import git_revision, load_map, load_scenario  # noqa: F401
-    from mapfbench._api import (InvalidSolution, SolveResult, Sweep, catalog,  # noqa: F401
-                                components, find_violation, planners, solve, validate)
+    from mapfbench._api import (InvalidSolution, LifelongResult, SolveResult,  # noqa: F401
+                                Sweep, catalog, components, find_violation, lifelong,
+                                planners, solve, validate)
     from mapfbench._components import (Registration, register, registered,  # noqa: F401
                                       unregister)
 

@@ -1,6 +1,7 @@
-"""The Python face of the C++ harness: solve one instance, validate a solution, list what is
-registered, run a sweep. Every run goes through the harness the CLI uses, so a record from
-solve() is the record `mapfbench solve` prints for the same run."""
+"""The Python face of the C++ harness: solve one instance, run a lifelong instance, validate a
+solution, list what is registered, run a sweep. Every run goes through the harness the CLI
+uses, so a record from solve() is the record `mapfbench solve` prints for the same run (and
+lifelong()'s the one `mapfbench lifelong` prints)."""
 
 import json
 import os
@@ -85,6 +86,93 @@ def solve(map, scen=None, agents=None, planner=None, params=None, *, seed=0, thr
         int(threads), float(time_limit),
         None if step_time_limit is None else float(step_time_limit),
         "" if label is None else str(label), instance, bool(warmup)))
+
+
+class LifelongResult:
+    """What lifelong() returns. Unpacks as `record, solution, events`.
+
+    record   -- the lifelong record (dict), the same keys and values as `mapfbench lifelong`
+                prints (docs/lifelong.md)
+    solution -- int32 array (T + 1, N, 2) of (x, y) per step and agent, or None (solution=False,
+                or a run that stopped before its first step)
+    events   -- int32 array (E, 6), one row per finished errand: t, agent, task, errand, x, y
+                (the CLI's --events), or None with the solution
+    """
+
+    __slots__ = ("record", "solution", "events")
+
+    def __init__(self, record, solution, events):
+        self.record = record
+        self.solution = solution
+        self.events = events
+
+    def __iter__(self):
+        yield self.record
+        yield self.solution
+        yield self.events
+
+    def __repr__(self):
+        r = self.record
+        return ("<LifelongResult %s on %s N=%s: %s, throughput=%s over %s steps>"
+                % (r.get("label"), r.get("map_name"), r.get("agents"), r.get("status"),
+                   r.get("throughput"), r.get("steps")))
+
+
+_lifelong_serial = [0]
+
+
+def lifelong(problem=None, planner=None, params=None, *, steps, map=None, agents=None,
+             tasks_seed=0, errands=1, tasks=0, reveal=1.5, scheduler="greedy",
+             scheduler_params=None, seed=0, threads=1, time_limit=3600.0, step_time_limit=None,
+             label=None, solution=True):
+    """Runs an online planner on a lifelong MAPF instance for `steps` steps, as
+    `mapfbench lifelong` does: the same loop, checks and record.
+
+    problem   -- a League of Robot Runners problem (.json); `agents` then runs its first N
+                 agents instead of its teamSize. Or leave it out and give `map` (a MovingAI
+                 .map) with `agents`, `tasks_seed`, `errands` per task, `tasks` in the list (0:
+                 10 x agents) and `reveal` (open tasks as a multiple of the agents): the CLI's
+                 --map, --agents, --tasks-seed, --errands, --tasks, --reveal
+    planner   -- a registered planner's name ("fhhf", "pibt", "windowed", ...), or a
+                 mapfbench.OnlinePlanner subclass that defines set_goals(goals) (registered for
+                 this run only)
+    params, scheduler, scheduler_params, seed, threads, time_limit (seconds), step_time_limit
+                 (ms), label -- as the CLI's --set, --scheduler, --scheduler-set, --seed,
+                 --threads, --time-limit, --step-time-limit, --label
+    solution  -- keep the executed solution and the finished errands (False saves the memory)
+
+    Returns a LifelongResult (unpacks as `record, solution, events`). Bad input raises
+    mapfbench.Error with the CLI's message; what happens once the run started (an invalid step,
+    a scheduler error, the time limit) is in the record.
+    """
+    if planner is None:
+        raise TypeError("lifelong() needs the planner, e.g. planner='fhhf'")
+    if (problem is None) == (map is None):
+        raise TypeError("lifelong() needs a problem file, or map= with agents=")
+    if map is not None and agents is None:
+        raise TypeError("lifelong(map=...) needs agents=, the team size")
+    registration = None
+    if isinstance(planner, type):
+        from mapfbench._components import register
+        _lifelong_serial[0] += 1
+        name = "py_lifelong_%s_%d" % (planner.__name__, _lifelong_serial[0])
+        registration = register("planner", name, planner)
+        planner_name = name
+        if label is None:
+            label = planner.__name__
+    else:
+        planner_name = str(planner)
+    try:
+        out = _core._lifelong(
+            problem, map, 0 if agents is None else int(agents), int(tasks_seed), int(errands),
+            int(tasks), float(reveal), planner_name, params, str(scheduler), scheduler_params,
+            int(steps), int(seed), int(threads), float(time_limit),
+            None if step_time_limit is None else float(step_time_limit),
+            "" if label is None else str(label), bool(solution))
+    finally:
+        if registration is not None:
+            registration.remove()
+    return LifelongResult(*out)
 
 
 def find_violation(instance, solution):

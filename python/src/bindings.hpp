@@ -65,6 +65,7 @@ bool registered_from_python(const std::string& role, const std::string& name);
 
 void bind_model(py::module_& m);
 void bind_run(py::module_& m);
+void bind_lifelong(py::module_& m);
 void bind_components(py::module_& m);
 
 }  // namespace mapfbench::python

@@ -17,4 +17,5 @@ PYBIND11_MODULE(_core, m) {
   mapfbench::python::bind_components(m);
   mapfbench::python::bind_model(m);
   mapfbench::python::bind_run(m);
+  mapfbench::python::bind_lifelong(m);
 }
