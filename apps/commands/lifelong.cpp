@@ -41,8 +41,8 @@ YAML::Node scalar_node(const std::string& v) {
 }
 
 // The solution in the LaCAM result format (mapf-visualizer replays it): the starts, the first
-// goals, every configuration; the lifelong figures as extra keys, which LaCAM-format readers
-// skip.
+// goals, every configuration; every later goal (goal_changes lines) and the lifelong figures as
+// extra keys, which other LaCAM-format readers skip.
 void write_solution(const std::string& path, const LifelongOutcome& out, const std::string& solver,
                     uint64_t seed) {
   const LifelongInstance& inst = *out.instance;
@@ -58,6 +58,7 @@ void write_solution(const std::string& path, const LifelongOutcome& out, const s
   // The first goals: each agent's first errand (its start when it got no task at t = 0).
   lr.goals = out.first_goals;
   lr.solution = out.solution;
+  lr.goal_changes = out.goal_changes;
   std::ostringstream body;
   write_lacam(body, *inst.grid, lr);
   std::string text = body.str();

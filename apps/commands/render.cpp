@@ -48,7 +48,19 @@ void judge(const RenderOptions& o, const std::shared_ptr<const Grid>& grid, cons
   const int n = lr.solution.empty() ? lr.agents : int(lr.solution[0].size());
   std::optional<Instance> inst;
   if (lr.lifelong && o.scen.empty()) {
-    // The goals line holds only the first goals; later ones came from the task stream.
+    // The goals line holds only the first goals; later ones came from the task stream and
+    // are drawn from the goal_changes lines (files written before them show the first goals).
+    if (lr.goals.size() == size_t(n)) {
+      replay.goals = fixed_goals(lr.goals);
+      for (const GoalChange& c : lr.goal_changes) {
+        if (c.agent >= n || c.t >= int(lr.solution.size()))
+          throw Error(
+              fmt::format("{}: goal change of agent {} at timestep {}: the solution has "
+                          "{} agents and {} timesteps",
+                          o.solution, c.agent, c.t, n, lr.solution.size()));
+        replay.goals.push_back(c);
+      }
+    }
     replay.violation = check_moves(*grid, lr.solution);
     if (!replay.violation && !lr.solution.empty() && lr.starts.size() == lr.solution[0].size())
       for (size_t a = 0; a < lr.starts.size() && !replay.violation; ++a)
@@ -56,9 +68,9 @@ void judge(const RenderOptions& o, const std::shared_ptr<const Grid>& grid, cons
           replay.violation = Violation{ViolationKind::wrong_start, 0, int(a), -1,
                                        fmt::format("agent {} does not begin at its start", a)};
     replay.verdict = fmt::format(
-        "moves valid: a lifelong run of {} agents over {} steps (goals change as tasks are "
-        "finished, so only the moves are checked)",
-        n, lr.solution.empty() ? 0 : lr.solution.size() - 1);
+        "moves valid: a lifelong run of {} agents over {} steps, {} goal changes (goals change "
+        "as tasks are finished, so only the moves are checked)",
+        n, lr.solution.empty() ? 0 : lr.solution.size() - 1, lr.goal_changes.size());
     return;
   }
   if (!o.scen.empty()) {

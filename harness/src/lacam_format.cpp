@@ -72,6 +72,40 @@ bool parse_config(const std::string& s, const Grid& g, Config& out, std::string&
   return true;
 }
 
+// "T:a(x,y),b(x,y)," (a goal_changes line) appended to `out`, in agent order as written.
+bool parse_goal_changes(const std::string& s, const Grid& g, std::vector<GoalChange>& out,
+                        std::string& why) {
+  const size_t colon = s.find(':');
+  const auto t = parse_number<int>(trimmed(s.substr(0, colon)), at_least(0));
+  if (colon == std::string::npos || !t.error.empty()) {
+    why = "goal_changes: expected 'T:agent(x,y),...' with T a timestep >= 0";
+    return false;
+  }
+  size_t i = colon + 1;
+  Config cell;
+  while (i < s.size()) {
+    if (s[i] == ' ' || s[i] == '\t' || s[i] == ',') {
+      ++i;
+      continue;
+    }
+    const size_t open = s.find('(', i), close = s.find(')', i);
+    const auto agent = parse_number<int>(
+        trimmed(s.substr(i, open == std::string::npos ? std::string::npos : open - i)),
+        at_least(0));
+    if (open == std::string::npos || close == std::string::npos || !agent.error.empty()) {
+      why = fmt::format("goal_changes: expected 'agent(x,y)' at column {}", i + 1 + 13);
+      return false;
+    }
+    if (!parse_config(s.substr(open, close - open + 1), g, cell, why)) {
+      why = "goal_changes: " + why;
+      return false;
+    }
+    out.push_back({t.value, agent.value, cell[0]});
+    i = close + 1;
+  }
+  return true;
+}
+
 // "12:(..." : a timestep, a colon, and the first tuple.
 bool starts_with_timestep(const std::string& line) {
   size_t i = line.find_first_not_of(" \t");
@@ -134,7 +168,17 @@ void write_lacam(std::ostream& out, const Grid& grid, const LacamResult& r) {
   write_config(out, grid, r.starts);
   out << "\ngoals=";
   write_config(out, grid, r.goals);
-  out << "\nsolution=\n";
+  out << "\n";
+  for (size_t i = 0; i < r.goal_changes.size();) {
+    const int t = r.goal_changes[i].t;
+    out << "goal_changes=" << t << ':';
+    for (; i < r.goal_changes.size() && r.goal_changes[i].t == t; ++i) {
+      const int32_t c = r.goal_changes[i].cell;
+      out << r.goal_changes[i].agent << '(' << grid.x(c) << ',' << grid.y(c) << "),";
+    }
+    out << '\n';
+  }
+  out << "solution=\n";
   for (size_t t = 0; t < r.solution.size(); ++t) {
     out << t << ':';
     write_config(out, grid, r.solution[t]);
@@ -218,6 +262,21 @@ LacamResult read_lacam(std::istream& in, const Grid& grid, const std::string& so
       in_solution = true;
     } else if (key == "lifelong") {
       r.lifelong = number(value, key, ParamRange<int64_t>()) != 0;
+    } else if (key == "goal_changes") {
+      const size_t before = r.goal_changes.size();
+      if (!parse_goal_changes(value, grid, r.goal_changes, why))
+        throw Error(source, lines.line_number(), why);
+      for (size_t i = before; i < r.goal_changes.size(); ++i) {
+        const GoalChange& c = r.goal_changes[i];
+        if (before > 0 && c.t <= r.goal_changes[before - 1].t)
+          throw Error(source, lines.line_number(),
+                      fmt::format("goal_changes: timestep {} after timestep {} (one line per "
+                                  "timestep, in time order)",
+                                  c.t, r.goal_changes[before - 1].t));
+        if (r.agents > 0 && c.agent >= r.agents)
+          throw Error(source, lines.line_number(),
+                      fmt::format("goal_changes: agent {} of {} agents", c.agent, r.agents));
+      }
     }
     // Other keys (LaCAM3 writes a few more, e.g. checkpoints) are informational: skipped.
   }

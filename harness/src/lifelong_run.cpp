@@ -143,6 +143,15 @@ struct LoopResult {
   Json planner_stats = Json::object();
 };
 
+// The goals at step t that differ from those last handed over: the replay's goal changes.
+void record_goal_changes(int t, const Config& goals, Config& handed, LifelongOutcome& out) {
+  for (size_t a = 0; a < goals.size(); ++a) {
+    if (goals[a] == handed[a]) continue;
+    handed[a] = goals[a];
+    out.goal_changes.push_back({t, int(a), goals[a]});
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<const LifelongInstance> load_lifelong_instance(const RunSpec& spec) {
@@ -237,6 +246,7 @@ LifelongOutcome run_lifelong(const RunSpec& spec, std::shared_ptr<const Lifelong
   Observer obs;
   Config current = li.starts;
   if (l.keep_solution) out.solution.push_back(current);
+  Config handed;  // the goals last handed to the planner (kept with the solution only)
   // The clock starts with the instance in memory: scheduling the first tasks and the planner's
   // preprocessing (reset) are inside TNBE, as every planner's preprocessing is.
   obs.restart();
@@ -249,6 +259,7 @@ LifelongOutcome run_lifelong(const RunSpec& spec, std::shared_ptr<const Lifelong
       first.starts = li.starts;
       first.goals = pool.goals();
       out.first_goals = pool.goals();
+      handed = pool.goals();
       first.map_path = li.map_path;
       planner->reset(first);
       TransitionChecker checker(grid);
@@ -266,6 +277,7 @@ LifelongOutcome run_lifelong(const RunSpec& spec, std::shared_ptr<const Lifelong
         step_budget.begin_step(t0);
         if (t > 0) schedule(t, current);
         res.free_agent_steps += int64_t(pool.free_agents().size());
+        if (l.keep_solution && t > 0) record_goal_changes(t, pool.goals(), handed, out);
         planner->set_goals(pool.goals());
         const Config& next = planner->step(step_budget);
         const double ms = ms_between(t0, Clock::now());

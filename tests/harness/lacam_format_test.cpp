@@ -70,6 +70,36 @@ TEST_F(LacamFormatTest, RoundTripGivesTheSameSolution) {
   EXPECT_EQ(write(back), write(r));
 }
 
+// Lifelong solutions carry their later goals: one goal_changes line per timestep with changes.
+TEST_F(LacamFormatTest, GoalChangesRoundTripAndOldFilesReadWithout) {
+  LacamResult r = make_lacam_result(inst_, sol_, "fhhf", 5, 0);
+  r.goal_changes = {{1, 1, c(0, 1)}, {2, 0, c(3, 1)}, {2, 1, c(1, 1)}};
+  const std::string text = write(r);
+  EXPECT_NE(text.find("goals=(2,0),(3,0),\ngoal_changes=1:1(0,1),\ngoal_changes=2:0(3,1),1(1,1),"
+                      "\nsolution=\n"),
+            std::string::npos)
+      << text;
+  std::istringstream in(text);
+  const LacamResult back = read_lacam(in, *g_, "sol.txt");
+  EXPECT_EQ(back.goal_changes, r.goal_changes);
+  EXPECT_EQ(back.solution, sol_);
+  EXPECT_EQ(write(back), text);
+  // A file written before goal changes were recorded: none known.
+  std::istringstream old(write(make_lacam_result(inst_, sol_, "fhhf", 5, 0)));
+  EXPECT_TRUE(read_lacam(old, *g_, "sol.txt").goal_changes.empty());
+  EXPECT_EQ(read_error("agents=2\ngoal_changes=2:0(1,1),\ngoal_changes=1:1(0,0),\nsolution=\n"),
+            "sol.txt:3: goal_changes: timestep 1 after timestep 2 (one line per timestep, in "
+            "time order)");
+  EXPECT_EQ(read_error("agents=2\ngoal_changes=1:2(1,1),\nsolution=\n"),
+            "sol.txt:2: goal_changes: agent 2 of 2 agents");
+  EXPECT_EQ(read_error("goal_changes=1:0(9,1),\nsolution=\n"),
+            "sol.txt:1: goal_changes: cell (9,1) is outside the 4x2 map");
+  EXPECT_EQ(read_error("goal_changes=x:0(1,1),\nsolution=\n"),
+            "sol.txt:1: goal_changes: expected 'T:agent(x,y),...' with T a timestep >= 0");
+  EXPECT_EQ(read_error("goal_changes=1:0(1,1),a(1,1)\nsolution=\n"),
+            "sol.txt:1: goal_changes: expected 'agent(x,y)' at column 23");
+}
+
 TEST_F(LacamFormatTest, UnsolvedResultHasNoCost) {
   const Solution partial(sol_.begin(), sol_.begin() + 2);
   const LacamResult r = make_lacam_result(inst_, partial, "pibt", 0, 0);

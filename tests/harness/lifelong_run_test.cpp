@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -215,6 +216,46 @@ TEST(LifelongRun, EveryLifelongPlannerRunsValidStepsAndFinishesTasks) {
     EXPECT_TRUE(r["step_ms_p99"].is_number());
     EXPECT_TRUE(r["step_overruns"].is_null());  // no step limit
   }
+}
+
+// The goal changes kept with the solution (what the replay draws) are the goals the planner was
+// handed: replaying them from the first goals, every finished errand is the goal the agent was
+// moving to, and a goal changes only when its agent has just finished an errand.
+TEST(LifelongRun, GoalChangesAreTheGoalsHandedOverAsErrandsAreFinished) {
+  const LifelongOutcome out = run_lifelong(generated_spec("pibt", 24, 300));
+  ASSERT_EQ(out.record["status"], "completed");
+  const LifelongInstance& inst = *out.instance;
+  ASSERT_FALSE(out.goal_changes.empty());
+  ASSERT_FALSE(out.events.empty());
+  Config goal = out.first_goals;
+  size_t c = 0, e = 0;
+  int matched = 0;
+  for (int t = 1; t <= 300; ++t) {
+    for (; e < out.events.size() && out.events[e].t == t; ++e) {
+      const auto& ev = out.events[e];
+      const int32_t cell = inst.task(ev.task % inst.num_tasks())[size_t(ev.errand)];
+      EXPECT_EQ(goal[size_t(ev.agent)], cell) << "t=" << t << " agent " << ev.agent;
+      EXPECT_EQ(out.solution[size_t(t)][size_t(ev.agent)], cell);
+    }
+    for (; c < out.goal_changes.size() && out.goal_changes[c].t == t; ++c) {
+      const GoalChange& g = out.goal_changes[c];
+      ASSERT_GE(g.agent, 0);
+      ASSERT_LT(g.agent, 24);
+      EXPECT_NE(goal[size_t(g.agent)], g.cell) << "a change that changes nothing";
+      goal[size_t(g.agent)] = g.cell;
+      const bool finished = std::any_of(out.events.begin(), out.events.end(), [&](const auto& x) {
+        return x.t == t && x.agent == g.agent;
+      });
+      EXPECT_TRUE(finished) << "agent " << g.agent << "'s goal changed at t=" << t
+                            << " without a finished errand";
+      matched += finished;
+    }
+  }
+  EXPECT_EQ(c, out.goal_changes.size()) << "changes out of time order or after the last step";
+  EXPECT_EQ(e, out.events.size());
+  // Nearly every finished errand hands over a new goal (not when the next errand is the cell
+  // the agent stands on, or at the last step).
+  EXPECT_GE(matched, int(out.events.size()) * 9 / 10);
 }
 
 TEST(LifelongRun, SameSeedSameRunAtAnyThreadCount) {

@@ -218,11 +218,26 @@ grep -q '"delays: delayConfig' "$tmp/out" || fail "lifelong: the delay note is m
 [[ "$(wc -l <"$tmp/events.jsonl")" == "$(json_field errands_finished)" ]] ||
   fail "lifelong --events: not one line per finished errand"
 # The solution replays in `mapfbench render` (the LoRR map's 'E' cells read as free): the moves are
-# checked, the goals are not (they change as tasks are finished); a broken move is still caught.
+# checked, the goals drawn as they change but not checked; a broken move is still caught.
 tiny_map=tests/data/lifelong/tiny.domain/maps/tiny-8-6.map
 run 0 "$bin" render --map "$tiny_map" --solution "$tmp/lifelong.txt" --output "$tmp/lifelong.html"
 grep -q '^moves valid: a lifelong run of 4 agents over 60 steps' "$tmp/out" ||
   fail "render of a lifelong solution: $(cat "$tmp/out")"
+# The goals change in the replay: the file's goal_changes lines (one per timestep with changes)
+# reach the page, after the 4 first goals; a file without them (written before) still replays.
+changes="$(grep '^goal_changes=' "$tmp/lifelong.txt" | grep -o '[0-9]*([0-9]*,[0-9]*)' | wc -l)"
+[[ "$changes" -gt 4 ]] || fail "lifelong --output: only $changes goal changes in 60 steps"
+grep -q "^moves valid: a lifelong run of 4 agents over 60 steps, $changes goal changes" "$tmp/out" ||
+  fail "render of a lifelong solution: not $changes goal changes: $(cat "$tmp/out")"
+[[ "$("$py" -c "
+import json, re, sys
+page = open(sys.argv[1]).read()
+print(len(json.loads(re.search(r'\"goals\":(\[\[.*?\]\])', page).group(1))))" \
+  "$tmp/lifelong.html")" == "$((changes + 4))" ]] || fail "the replay page lacks the goal changes"
+grep -v '^goal_changes=' "$tmp/lifelong.txt" >"$tmp/lifelong-old.txt"
+run 0 "$bin" render --map "$tiny_map" --solution "$tmp/lifelong-old.txt" --output "$tmp/old.html"
+grep -q '^moves valid: a lifelong run of 4 agents over 60 steps, 0 goal changes' "$tmp/out" ||
+  fail "render of a lifelong solution without goal changes: $(cat "$tmp/out")"
 "$py" -c "
 import sys
 lines = open(sys.argv[1]).read().splitlines()

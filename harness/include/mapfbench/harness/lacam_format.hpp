@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
+#include "mapfbench/harness/goal_change.hpp"
 #include "mapfbench/solution.hpp"
 
 namespace mapfbench {
@@ -31,6 +33,10 @@ struct LacamResult {
   // `lifelong=1` (mapfbench lifelong --output): goals change as tasks are finished, and
   // `goals` holds only the first ones.
   bool lifelong = false;
+  // Lifelong only: every goal after the first ones, in time order. Written as one line per
+  // timestep with changes, `goal_changes=T:a(x,y),b(x,y),` (agent a's goal from timestep T on
+  // is (x,y)); files without them read as before (no changes known).
+  std::vector<GoalChange> goal_changes;
 };
 
 // Fills agents/map_file/starts/goals/soc/makespan/bounds from the instance and solution.

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mapfbench/harness/goal_change.hpp"
 #include "mapfbench/harness/run.hpp"
 #include "mapfbench/json.hpp"
 #include "mapfbench/lifelong_instance.hpp"
@@ -20,9 +21,10 @@ namespace mapfbench {
 
 struct LifelongOutcome {
   Json record;
-  Solution solution;                    // every configuration, with LifelongSpec::keep_solution
-  std::vector<TaskPool::Event> events;  // every finished errand, likewise
-  Config first_goals;                   // the goals at t = 0 (first errands, or starts)
+  Solution solution;                     // every configuration, with LifelongSpec::keep_solution
+  std::vector<TaskPool::Event> events;   // every finished errand, likewise
+  Config first_goals;                    // the goals at t = 0 (first errands, or starts)
+  std::vector<GoalChange> goal_changes;  // every later goal handed over, in time order, likewise
   std::shared_ptr<const LifelongInstance> instance;
 };
 

@@ -10,18 +10,12 @@
 #include <vector>
 
 #include "mapfbench/grid.hpp"
+#include "mapfbench/harness/goal_change.hpp"
 #include "mapfbench/harness/png.hpp"
 #include "mapfbench/instance.hpp"
 #include "mapfbench/validator.hpp"
 
 namespace mapfbench {
-
-// From timestep `t` on, agent `agent`'s goal is `cell`.
-struct GoalChange {
-  int t = 0;
-  int agent = 0;
-  int32_t cell = 0;
-};
 
 struct Replay {
   std::shared_ptr<const Grid> grid;
