@@ -8,12 +8,19 @@ a group (seeds, repeats), with n stated.
     python3 analysis/lifelong.py table RESULTS...            # markdown, one row per group
     python3 analysis/lifelong.py table RESULTS... --wide     # one row per instance and N
     python3 analysis/lifelong.py figure RESULTS... --out throughput.png
+    python3 analysis/lifelong.py trips --map MAP --solution SOL.txt --events EVENTS.jsonl
+
+`trips` reads one run's executed solution and finished errands (`mapfbench lifelong --output
+SOL.txt --events EVENTS.jsonl`) and compares every trip (from an agent's previous finished
+errand, or t = 0, to the next) with the shortest distance from where it began: how far the
+scheduler sent the agents, and how many steps the planner lost on the way.
 
 RESULTS are sweep output folders (their results.jsonl) or .jsonl files. Standard library only,
 except the figure, which needs matplotlib.
 """
 
 import argparse
+import heapq
 import json
 import os
 import statistics
@@ -192,6 +199,103 @@ def figure(rows, out_path):
     plt.close(fig)
 
 
+def read_map(path):
+    """A MovingAI (or LoRR) map as (width, height, passable rows); 'E' cells are free."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            lines = f.read().splitlines()
+    except OSError as e:
+        raise LifelongError("%s: %s" % (path, e.strerror))
+    try:
+        height = int(lines[1].split()[1])
+        width = int(lines[2].split()[1])
+        rows = lines[4:4 + height]
+    except (IndexError, ValueError):
+        raise LifelongError("%s: not a MovingAI map (type, height, width, map lines)" % path)
+    if len(rows) != height or any(len(r) < width for r in rows):
+        raise LifelongError("%s: fewer map rows or columns than its header says" % path)
+    return width, height, [[c in ".GSE" for c in r[:width]] for r in rows]
+
+
+def read_solution(path):
+    """The configurations of a LaCAM-format solution: a list of [(x, y)] per timestep."""
+    configs, in_solution = [], False
+    with open(path, encoding="utf-8") as f:
+        for n, line in enumerate(f, 1):
+            line = line.strip()
+            if line == "solution=":
+                in_solution = True
+            elif in_solution and line:
+                _, _, cells = line.partition(":")
+                try:
+                    pairs = [p.strip(",") for p in cells.replace("(", "").split(")")]
+                    configs.append([tuple(int(v) for v in p.split(",")) for p in pairs if p])
+                except ValueError:
+                    raise LifelongError("%s:%d: expected 't:(x,y),...'" % (path, n))
+    if not configs:
+        raise LifelongError("%s: no 'solution=' section" % path)
+    return configs
+
+
+def distance(passable, width, height, a, b):
+    """Shortest 4-connected distance from a to b (A* with the Manhattan distance), or None."""
+    def h(c):
+        return abs(c[0] - b[0]) + abs(c[1] - b[1])
+    best = {a: 0}
+    frontier = [(h(a), 0, a)]
+    while frontier:
+        _, g, c = heapq.heappop(frontier)
+        if c == b:
+            return g
+        if g > best[c]:
+            continue
+        x, y = c
+        for n in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
+            if 0 <= n[0] < width and 0 <= n[1] < height and passable[n[1]][n[0]] \
+                    and g + 1 < best.get(n, g + 2):
+                best[n] = g + 1
+                heapq.heappush(frontier, (g + 1 + h(n), g + 1, n))
+    return None
+
+
+def trips(map_path, solution_path, events_path):
+    """Every trip of a run: (agent, began, ended, steps, shortest distance at its start)."""
+    width, height, passable = read_map(map_path)
+    configs = read_solution(solution_path)
+    last, out = {}, []
+    with open(events_path, encoding="utf-8") as f:
+        for n, line in enumerate(f, 1):
+            try:
+                e = json.loads(line)
+                agent, t, goal = e["agent"], e["t"], (e["x"], e["y"])
+            except (ValueError, KeyError, TypeError):
+                raise LifelongError("%s:%d: expected an event {t, agent, x, y, ...}"
+                                    % (events_path, n))
+            began = last.get(agent, 0)
+            last[agent] = t
+            if t >= len(configs) or agent >= len(configs[0]):
+                raise LifelongError("%s:%d: agent %d at t=%d is not in %s"
+                                    % (events_path, n, agent, t, solution_path))
+            d = distance(passable, width, height, configs[began][agent], goal)
+            out.append((agent, began, t, t - began, d))
+    return out
+
+
+def trip_summary(rows):
+    """Markdown: trips, mean steps, mean distance at the start, mean excess, share with excess."""
+    if not rows:
+        raise LifelongError("no finished errands")
+    steps = [r[3] for r in rows]
+    dist = [r[4] for r in rows if r[4] is not None]
+    excess = [r[3] - r[4] for r in rows if r[4] is not None]
+    late = sum(1 for e in excess if e > 0)
+    return ("| trips | steps mean | distance mean | excess mean | trips with excess |\n"
+            "|---:|---:|---:|---:|---:|\n"
+            "| %d | %.3f | %.3f | %.4f | %.2f %% |"
+            % (len(rows), statistics.fmean(steps), statistics.fmean(dist),
+               statistics.fmean(excess), 100.0 * late / len(excess)))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="command", required=True)
@@ -201,8 +305,15 @@ def main(argv=None):
     f = sub.add_parser("figure", help="throughput and step p99 against N")
     f.add_argument("results", nargs="+")
     f.add_argument("--out", required=True, help="image file (.png, .pdf, .svg)")
+    r = sub.add_parser("trips", help="one run's trips against the shortest distances")
+    r.add_argument("--map", required=True)
+    r.add_argument("--solution", required=True, help="mapfbench lifelong --output")
+    r.add_argument("--events", required=True, help="mapfbench lifelong --events")
     args = ap.parse_args(argv)
     try:
+        if args.command == "trips":
+            print(trip_summary(trips(args.map, args.solution, args.events)))
+            return 0
         records = load(args.results)
         if not records:
             raise LifelongError("no lifelong records in %s" % ", ".join(args.results))

@@ -103,5 +103,51 @@ class Lifelong(unittest.TestCase):
             self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
 
 
+class Trips(unittest.TestCase):
+    # A 5 x 3 map with a wall: from (0,0) to (4,0) is 4 by Manhattan but 8 around the wall.
+    MAP = "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n.....\n"
+
+    def files(self, solution, events):
+        d = tempfile.mkdtemp()
+        paths = []
+        for name, text in (("m.map", self.MAP), ("s.txt", solution), ("e.jsonl", events)):
+            paths.append(os.path.join(d, name))
+            with open(paths[-1], "w", encoding="utf-8") as f:
+                f.write(text)
+        return paths
+
+    def test_trips_against_the_shortest_distances(self):
+        # Agent 0 goes around the wall in 8 steps (its shortest path), finishing (4,0) at t=8;
+        # agent 1 waits a step, then takes 2 steps to (1,2), distance 2: one step of excess.
+        path0 = [(0, 0), (0, 1), (0, 2), (1, 2), (2, 2), (3, 2), (4, 2), (4, 1), (4, 0)]
+        path1 = [(1, 0), (1, 0), (1, 1), (1, 2)] + [(1, 2)] * 5
+        solution = "agents=2\nlifelong=1\nsolution=\n" + "".join(
+            "%d:(%d,%d),(%d,%d),\n" % (t, a[0], a[1], b[0], b[1])
+            for t, (a, b) in enumerate(zip(path0, path1)))
+        events = ('{"t": 3, "agent": 1, "task": 0, "errand": 0, "x": 1, "y": 2}\n'
+                  '{"t": 8, "agent": 0, "task": 1, "errand": 0, "x": 4, "y": 0}\n')
+        m, sol, ev = self.files(solution, events)
+        rows = lifelong.trips(m, sol, ev)
+        self.assertEqual(rows, [(1, 0, 3, 3, 2), (0, 0, 8, 8, 8)])
+        self.assertEqual(lifelong.trip_summary(rows).splitlines()[2],
+                         "| 2 | 5.500 | 5.000 | 0.5000 | 50.00 % |")
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            self.assertEqual(lifelong.main(["trips", "--map", m, "--solution", sol,
+                                            "--events", ev]), 0)
+        self.assertIn("| 2 | 5.500 |", out.getvalue())
+
+    def test_bad_trip_inputs(self):
+        m, sol, ev = self.files("solution=\n0:(0,0),\n", '{"t": 5, "agent": 0, "x": 1, "y": 1}\n')
+        with self.assertRaisesRegex(lifelong.LifelongError, r"e.jsonl:1: agent 0 at t=5 is not in"):
+            lifelong.trips(m, sol, ev)
+        m, sol, ev = self.files("solution=\n0:(0,0),\n", "not json\n")
+        with self.assertRaisesRegex(lifelong.LifelongError, r"e.jsonl:1: expected an event"):
+            lifelong.trips(m, sol, ev)
+        m, sol, ev = self.files("agents=1\n", "")
+        with self.assertRaisesRegex(lifelong.LifelongError, r"s.txt: no 'solution=' section"):
+            lifelong.trips(m, sol, ev)
+
+
 if __name__ == "__main__":
     unittest.main()
