@@ -172,7 +172,8 @@ const Config& FhhfPlanner::step(const Budget& budget) {
   priorities_.advance(current_, goals_);
   watch_progress();
   if (hold_ > 0) return finish_step(t0, ms, kHeld);
-  const StageContext ctx = context();
+  StageContext ctx = context();
+  ctx.budget = &budget;    // a resolver's search stops at the step's deadline
   plan_individually(ctx);  // ①
   ms[kIndividual] = ms_since(t0);
   if (late(budget)) return finish_step(t0, ms, kLate);

@@ -2,8 +2,9 @@
 // group inside the horizon window, run by baselines/lacam's LacamSearch in its windowed mode:
 // configurations of the group's members up to H steps ahead, the committed agents as space-time
 // obstacles, the cheapest H-step window (steps off goal + goal distance at H) as the goal, under
-// a node budget. Where PIBT commits to one greedy rollout and prioritized planning to one order,
-// the search backtracks over both, so it solves the corridor and dead-end groups they fail.
+// a node budget and the step's deadline. Where PIBT commits to one greedy rollout and prioritized
+// planning to one order, the search backtracks over both, so it solves the corridor and dead-end
+// groups they fail.
 #include <tbb/enumerable_thread_specific.h>
 
 #include <memory>
@@ -95,7 +96,11 @@ class LacamResolver final : public ConflictResolver {
         counter_hash(ctx.seed, uint64_t(group[0]), uint64_t(ctx.t), RngPurpose::lacam, 7);
     baselines::LacamSearch search(s.instance, options_, seed, window);
     Observer quiet;
-    const PlanResult r = search.run(Budget::unlimited().with_max_nodes(max_nodes_), quiet);
+    // The node budget decides the result; the step's deadline (when there is one) only cuts the
+    // search short, keeping the best window found by then.
+    Budget budget = ctx.budget != nullptr ? *ctx.budget : Budget::unlimited();
+    budget.with_max_nodes(max_nodes_);
+    const PlanResult r = search.run(budget, quiet);
     if (r.status != Status::solved) return false;
     for (int i = 0; i < m; ++i) {
       auto row = paths.row(group[size_t(i)]);

@@ -161,6 +161,28 @@ TEST(LacamResolver, ReportsFailureWhenNoWindowPlanExists) {
   EXPECT_FALSE(make_resolver("lacam")->resolve(w.ctx, group, w.committed, w.paths));
 }
 
+TEST(LacamResolver, StopsAtTheStepDeadlineAndIsDeterministicWithoutOne) {
+  Window w(mapfbench::testing::make_instance(dead_end(), {{3, 1}, {4, 1}}, {{6, 1}, {0, 1}}), 10);
+  const std::vector<int> group = {0, 1};
+  auto lacam = make_resolver("lacam");
+  // No budget in the context: the node budget alone decides.
+  ASSERT_TRUE(lacam->resolve(w.ctx, group, w.committed, w.paths));
+  std::vector<int32_t> first;
+  for (int a : group) first.insert(first.end(), w.paths.row(a).begin(), w.paths.row(a).end());
+  // A step deadline far away changes nothing.
+  const Budget far = Budget::seconds(1000);
+  w.ctx.budget = &far;
+  ASSERT_TRUE(lacam->resolve(w.ctx, group, w.committed, w.paths));
+  std::vector<int32_t> again;
+  for (int a : group) again.insert(again.end(), w.paths.row(a).begin(), w.paths.row(a).end());
+  EXPECT_EQ(again, first);
+  // A step deadline already passed: the search stops before it reaches any window, and fails
+  // (first_then would pass the group on) instead of running on past the step's end.
+  const Budget passed = Budget::milliseconds(-1);
+  w.ctx.budget = &passed;
+  EXPECT_FALSE(lacam->resolve(w.ctx, group, w.committed, w.paths));
+}
+
 TEST(LacamResolver, FhhfWithItSolvesValidlyAndTheSameAcrossThreadCounts) {
   const Instance inst = random_instance(32, 32, 0.15, 150, 11);
   const testing::Sets sets = {{"horizon", "10"},
