@@ -1,8 +1,9 @@
 # What each of fhhf_plus's departures from the paper's fhhf contributes on random-64-64-10,
 # N = 500:
-# fhhf_plus, then with one of them undone (no refinement, the paper's PIBT resolver, H = 10), and
-# with the LaCAM group resolver added between prioritized planning and PIBT.
-# Scenarios random-1..3: 3 instances x 5 = 15 runs (fhhf itself: quality-random-64.yaml).
+# fhhf_plus, then with one of them undone (no refinement, the paper's PIBT resolver, H = 10), the
+# earlier defaults (H = 20, 32 refinement iterations per step), and with the LaCAM group resolver
+# added between prioritized planning and PIBT.
+# Scenarios random-1..3: 3 instances x 7 = 21 runs (fhhf itself: quality-random-64.yaml).
 include: quality-common.yaml
 name: quality-ablation-random-64
 maps: ['${MAPF_BENCH_DIR}/maps/random-64-64-10.map']
@@ -19,6 +20,12 @@ planners:
   - planner: fhhf_plus
     label: 'fhhf_plus-H10'
     params: {horizon: 10}
+  - planner: fhhf_plus
+    label: 'fhhf_plus-H20'
+    params: {horizon: 20}
+  - planner: fhhf_plus
+    label: 'fhhf_plus-iter32'
+    params: {refiner.iterations: 32}
   - planner: fhhf_plus
     label: 'fhhf_plus-lacam_resolver'
     params: {resolver.second: first_then, resolver.second.first: lacam,

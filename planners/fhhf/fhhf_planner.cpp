@@ -521,8 +521,13 @@ MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf",
 // space-time A* as the group resolver (the paper's PIBT where it fails: prioritized alone left
 // dense maps to the fallback for good) and windowed LNS refinement of every step's joint plan.
 // Same class, other defaults; `fhhf` stays the paper's.
+// fhhf_plus's defaults, measured (docs/quality.md): H = 25 with 128 refinement iterations per step
+// beat H = 20 with 32 on the crowded warehouse (N = 900: 1.013 -> 1.009, the longer window routes
+// agents around gaps that resting agents close) and on the dense random-32-32-10 (1.83 -> 1.48).
 MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf_plus",
-                   "FHHF, H = 20, prioritized then PIBT group resolver, windowed LNS refinement",
-                   {"horizon", "20"}, {"resolver", "first_then"}, {"refiner", "window_lns"})
+                   "FHHF, H = 25, prioritized then PIBT group resolver, windowed LNS refinement "
+                   "(128 iterations per step)",
+                   {"horizon", "25"}, {"resolver", "first_then"}, {"refiner", "window_lns"},
+                   {"refiner.iterations", "128"})
 
 }  // namespace mapfbench::fhhf

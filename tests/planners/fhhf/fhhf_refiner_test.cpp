@@ -152,8 +152,11 @@ TEST(FhhfPlus, IsFhhfWithTheRefinerAndTheSameAcrossThreadCounts) {
   };
   const PlanResult one = solve_in(1, "fhhf_plus", {{"horizon", "10"}});
   const PlanResult two = solve_in(2, "fhhf_plus", {{"horizon", "10"}});
-  const PlanResult named = solve_in(
-      2, "fhhf", {{"horizon", "10"}, {"resolver", "first_then"}, {"refiner", "window_lns"}});
+  const PlanResult named = solve_in(2, "fhhf",
+                                    {{"horizon", "10"},
+                                     {"resolver", "first_then"},
+                                     {"refiner", "window_lns"},
+                                     {"refiner.iterations", "128"}});
   ASSERT_EQ(one.status, Status::solved) << one.message;
   EXPECT_FALSE(validate(inst, one.solution));
   EXPECT_TRUE(one.solution == two.solution) << "fhhf_plus differs between 1 and 2 threads";
