@@ -125,6 +125,16 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     y_[size_t(c)] = grid.y(c);
   }
   build_landmarks(landmarks);
+  // The BFS mode's index of the passable cells, where every agent's table would fit.
+  int32_t passable = 0;
+  for (int32_t c = 0; c < grid.size(); ++c) passable += grid.passable(c) ? 1 : 0;
+  if (size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes) {
+    passable_index_.assign(size_t(grid.size()), -1);
+    for (int32_t c = 0; c < grid.size(); ++c)
+      if (grid.passable(c)) passable_index_[size_t(c)] = passable_count_++;
+    bfs_allowed_ = true;
+    bfs_switch_ = std::max<int64_t>(kBfsSwitch, passable / 32);
+  }
 }
 
 // Farthest-first landmarks: the first is the cell farthest from the first passable cell, each
@@ -235,6 +245,7 @@ const int32_t* DistanceOracle::find(const Search& s, int32_t cell) const {
 }
 
 int32_t DistanceOracle::known(const Search& s, int32_t cell) const {
+  if (!s.bfs.empty()) return bfs_known(s, cell);
   const int32_t* v = find(s, cell);
   if (v == nullptr) return s.exhausted ? kInf : -1;
   if (*v <= kClosed0) return kClosed0 - *v;
@@ -356,7 +367,7 @@ int32_t DistanceOracle::local_search(Search& s, int32_t cell) {
 
 int32_t DistanceOracle::peek(int agent, int32_t cell) const {
   const Search& s = searches_[size_t(agent)];
-  return s.table == nullptr ? -1 : known(s, cell);
+  return s.table == nullptr && s.bfs.empty() ? -1 : known(s, cell);
 }
 
 void DistanceOracle::retarget(Search& s, int32_t target) {
@@ -374,9 +385,16 @@ void DistanceOracle::retarget(Search& s, int32_t target) {
 
 int32_t DistanceOracle::get(int agent, int32_t cell) {
   Search& s = searches_[size_t(agent)];
+  if (!s.bfs.empty()) return bfs_get(agent, s, cell);
   if (s.table == nullptr) init(agent, s, goals_[size_t(agent)]);
   if (const int32_t d = known_and_mark(s, cell); d >= 0) return d;
   if (s.exhausted) return kInf;
+  if (bfs_allowed_ && !s.no_bfs && s.expanded + s.local_expanded >= bfs_switch_) {
+    const int64_t expanded = s.expanded;  // the work done stays counted
+    init_bfs(s, s.goal);
+    s.expanded = expanded;
+    return bfs_get(agent, s, cell);
+  }
   if (s.target != cell && s.expanded > 0 && s.open.size() >= kLocalOpenMin)
     if (const int32_t d = local_search(s, cell); d >= 0) return d;
   // Re-aiming costs O(open list); once the open list is large, a query within a few cells of

@@ -22,6 +22,14 @@
 // picked farthest-first, one BFS each; on mazes and maps with long walls this is what keeps the
 // reverse searches from flooding the map.
 //
+// An agent's reverse A* that has become expensive (past kBfsSwitch expansions, its own and the
+// local searches': a goal far away across a large map, many queries off its band) is replaced by
+// a lazy breadth-first search from the goal over a dense 16-bit table of the passable cells, and
+// so is every search for a new goal (lifelong set_goal). The BFS settles a disk around the goal
+// at a few nanoseconds a cell, after which every query inside it is one array read, never a
+// local search or a re-aiming. Only where the tables of all agents fit (kBfsMaxBytes); distances
+// are exact either way, so solutions do not depend on the mode.
+//
 // Thread safety, as DistanceTable: queries for different agents may run concurrently; queries
 // for one agent must come from one thread at a time (FHHF partitions every parallel stage by
 // agent).
@@ -50,6 +58,12 @@ class DistanceOracle final : public Distances {
   int32_t get(int agent, int32_t cell) override;
   // The exact distance if already known without searching, else -1.
   int32_t peek(int agent, int32_t cell) const;
+  // A lower bound without searching: the exact distance when known, else the heuristic (an
+  // admissible estimate; finite even where the goal is unreachable).
+  int32_t estimate(int agent, int32_t cell) const {
+    const int32_t k = peek(agent, cell);
+    return k >= 0 ? k : heuristic(cell, goals_[size_t(agent)]);
+  }
 
   int num_agents() const override { return static_cast<int>(searches_.size()); }
   // Landmarks in use: those asked for, or 0 where Manhattan is as good (see build_landmarks).
@@ -66,6 +80,8 @@ class DistanceOracle final : public Distances {
   // that comes back costs nothing; otherwise the agent's search starts afresh at its next query.
   // Defined in distance_oracle_goals.cpp.
   void set_goal(int agent, int32_t goal);
+  // Agents whose search is a lazy BFS now (see the header comment).
+  int bfs_searches() const;
   // Searches in the goal cache, and how often set_goal found one there.
   size_t cached_goals() const;
   int64_t goal_cache_hits() const;
@@ -82,6 +98,11 @@ class DistanceOracle final : public Distances {
   // table's g for its cell differs. The first table of every agent is a slice of one shared
   // slab (see slab_), later ones are the agent's own vector.
   struct Search {
+    // Lazy BFS mode (after a goal change): distance per passable cell (kUnseen16 = not yet),
+    // the cells of the frontier still to expand from `head` on. Empty `bfs`: reverse A* mode.
+    std::vector<uint16_t> bfs;
+    std::vector<int32_t> frontier;
+    size_t head = 0;
     Slot* table = nullptr;
     std::vector<Slot> owned;
     uint32_t mask = 0;
@@ -90,12 +111,25 @@ class DistanceOracle final : public Distances {
     int32_t target = -1;
     int32_t goal = -1;
     bool exhausted = false;
+    bool no_bfs = false;  // its BFS overflowed 16 bits: reverse A* for this goal
     int64_t expanded = 0;
     int64_t local_answers = 0;
     int64_t local_expanded = 0;
   };
 
+  static constexpr uint16_t kUnseen16 = 0xffff;
+  // Memory the BFS tables of all agents at once may take; above it, goal changes keep the
+  // reverse A* (huge maps with many agents).
+  static constexpr size_t kBfsMaxBytes = size_t(512) << 20;
+  // Expansions after which a reverse A* is replaced by the BFS: at least this many, and at least
+  // an eighth of the passable cells (an A* expansion costs several BFS ones).
+  static constexpr int64_t kBfsSwitch = 1024;
+
   void init(int agent, Search& s, int32_t goal);
+  // Lazy BFS mode (distance_oracle_goals.cpp).
+  void init_bfs(Search& s, int32_t goal);
+  int32_t bfs_get(int agent, Search& s, int32_t cell);
+  int32_t bfs_known(const Search& s, int32_t cell) const;
   int32_t* slot(Search& s, int32_t cell);  // finds or inserts (value -1 = new, never seen)
   const int32_t* find(const Search& s, int32_t cell) const;
   void grow(Search& s);
@@ -143,6 +177,10 @@ class DistanceOracle final : public Distances {
   // done).
   struct GoalCache;
   std::shared_ptr<GoalCache> goal_cache_;
+  std::vector<int32_t> passable_index_;  // cell -> index among passable cells, -1 blocked (BFS)
+  int32_t passable_count_ = 0;
+  bool bfs_allowed_ = false;
+  int64_t bfs_switch_ = 0;
   int64_t retired_expansions_ = 0;
   int64_t retired_local_answers_ = 0, retired_local_expanded_ = 0;
 };

@@ -2,6 +2,7 @@
 // searches, so that an agent whose goal changes neither throws away a search another agent may
 // need next nor repeats one that was already done. Kept apart from the search itself: a goal
 // change only moves a search between an agent and the cache.
+#include <algorithm>
 #include <list>
 #include <unordered_map>
 
@@ -23,7 +24,8 @@ struct DistanceOracle::GoalCache {
   int64_t hits = 0;
 
   static size_t bytes_of(const Search& s) {
-    return s.owned.capacity() * sizeof(Slot) + s.open.capacity() * sizeof(uint64_t);
+    return s.owned.capacity() * sizeof(Slot) + s.open.capacity() * sizeof(uint64_t) +
+           s.bfs.capacity() * sizeof(uint16_t) + s.frontier.capacity() * sizeof(int32_t);
   }
 };
 
@@ -38,10 +40,10 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
   retired_local_answers_ += s.local_answers;
   retired_local_expanded_ += s.local_expanded;
   s.local_answers = s.local_expanded = 0;
-  if (s.table != nullptr && !cache.by_goal.count(old_goal)) {
+  if ((s.table != nullptr || !s.bfs.empty()) && !cache.by_goal.count(old_goal)) {
     // The agent's first table is a slice of the shared slab, which stays the agent's: a cached
     // search owns its table.
-    if (s.owned.empty()) {
+    if (s.table != nullptr && s.owned.empty()) {
       s.owned.assign(s.table, s.table + size_t(s.mask) + 1);
       s.table = s.owned.data();
     }
@@ -64,8 +66,76 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
     cache.lru.erase(it->second.use);
     cache.by_goal.erase(it);
     ++cache.hits;
+    return;
   }
-  // Otherwise the next query starts a fresh search for the new goal in the agent's slab slice.
+  // Otherwise a fresh search: a lazy BFS where the tables fit, else the reverse A* in the
+  // agent's slab slice at its next query.
+  if (bfs_allowed_) init_bfs(s, goal);
+}
+
+void DistanceOracle::init_bfs(Search& s, int32_t goal) {
+  s.table = nullptr;
+  s.owned = {};
+  s.open = {};
+  s.exhausted = false;
+  s.bfs.assign(size_t(passable_count_), kUnseen16);
+  s.frontier.clear();
+  s.head = 0;
+  s.goal = s.target = goal;
+  const int32_t i = passable_index_[size_t(goal)];
+  if (i < 0) {  // a blocked goal reaches nothing
+    s.exhausted = true;
+    return;
+  }
+  s.bfs[size_t(i)] = 0;
+  s.frontier.push_back(goal);
+}
+
+int32_t DistanceOracle::bfs_known(const Search& s, int32_t cell) const {
+  const int32_t i = passable_index_[size_t(cell)];
+  if (i < 0) return kInf;
+  const uint16_t d = s.bfs[size_t(i)];
+  if (d != kUnseen16) return d;
+  return s.exhausted ? kInf : -1;
+}
+
+// Expands the BFS until `cell` is reached (a cell's distance is final when it is discovered).
+// Cells the BFS has expanded are dropped from the front of the frontier now and then, so it
+// holds about one layer. A distance that does not fit 16 bits sends the agent back to the
+// reverse A* for this goal.
+int32_t DistanceOracle::bfs_get(int agent, Search& s, int32_t cell) {
+  if (const int32_t d = bfs_known(s, cell); d >= 0) return d;
+  const size_t want = size_t(passable_index_[size_t(cell)]);
+  while (s.head < s.frontier.size()) {
+    const int32_t c = s.frontier[s.head++];
+    const uint16_t next = uint16_t(s.bfs[size_t(passable_index_[size_t(c)])] + 1);
+    if (next >= kUnseen16 - 1) {
+      const int64_t expanded = s.expanded;
+      s = Search{};
+      s.expanded = expanded;
+      s.no_bfs = true;
+      return get(agent, cell);
+    }
+    ++s.expanded;
+    for (int32_t n : grid_->neighbors(c)) {
+      uint16_t& dn = s.bfs[size_t(passable_index_[size_t(n)])];
+      if (dn != kUnseen16) continue;
+      dn = next;
+      s.frontier.push_back(n);
+    }
+    if (s.head >= 4096 && s.head * 2 >= s.frontier.size()) {
+      s.frontier.erase(s.frontier.begin(), s.frontier.begin() + std::ptrdiff_t(s.head));
+      s.head = 0;
+    }
+    if (s.bfs[want] != kUnseen16) return s.bfs[want];
+  }
+  s.exhausted = true;
+  return kInf;
+}
+
+int DistanceOracle::bfs_searches() const {
+  return int(std::count_if(searches_.begin(), searches_.end(),
+                           [](const Search& s) { return !s.bfs.empty(); }));
 }
 
 size_t DistanceOracle::cached_goals() const {

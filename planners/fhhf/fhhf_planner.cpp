@@ -169,24 +169,29 @@ bool FhhfPlanner::fits_committed(std::span<const int> group) const {
 const Config& FhhfPlanner::step(const Budget& budget) {
   std::array<double, kNumStages> ms{};
   auto t0 = Clock::now();
+  cut_ = false;
+  step_budget_ = &budget;
   priorities_.advance(current_, goals_);
-  watch_progress();
+  const bool watched = watch_progress(budget);
   if (hold_ > 0) return finish_step(t0, ms, kHeld);
+  if (!watched) return finish_step(t0, ms, kLate);
   const StageContext ctx = context();
-  plan_individually(ctx);  // ①
+  const bool planned = plan_individually(ctx, budget);  // ①
   ms[kIndividual] = ms_since(t0);
-  if (late(budget)) return finish_step(t0, ms, kLate);
-  commit_conflict_free(ctx);  // ②
+  if (!planned || late(budget)) return finish_step(t0, ms, kLate);
+  const bool replanned = commit_conflict_free(ctx, budget);  // ②
   ms[kDetect] = ms_since(t0);
+  if (!replanned) return finish_step(t0, ms, kLate);
   if (dense_) return finish_step(t0, ms, kDense);
   if (late(budget)) return finish_step(t0, ms, kLate);
   group_conflicting(ctx);  // ③
   ms[kGroup] = ms_since(t0);
-  resolve_groups(ctx);  // ④
+  const bool resolved = resolve_groups(ctx, budget);  // ④
   ms[kResolve] = ms_since(t0);
-  if (late(budget)) return finish_step(t0, ms, kLate);
-  const bool gave_up = !relieve_congestion(ctx);  // ⑤
+  if (!resolved || late(budget)) return finish_step(t0, ms, kLate);
+  const bool gave_up = !relieve_congestion(ctx, budget);  // ⑤
   ms[kCongestion] = ms_since(t0);
+  if (cut_) return finish_step(t0, ms, kLate);
   if (!gave_up) refine_plans(ctx, budget);
   ms[kRefine] = ms_since(t0);
   execute_first_step(gave_up);  // ⑥
@@ -197,35 +202,55 @@ const Config& FhhfPlanner::step(const Budget& budget) {
 
 // Livelock guard, before the stages: progress is a new minimum of the sum of the agents' goal
 // distances (every agent's own distance can rise and fall while they make way for each other;
-// the sum reaching a new minimum is what an oscillation never does). Cheap: the distances of
-// the cells the agents stand on are known to the oracle.
-void FhhfPlanner::watch_progress() {
-  if (stall_steps_ == 0) return;
+// the sum reaching a new minimum is what an oscillation never does). The distances of the cells
+// the agents stand on are usually known to the oracle; when they are not (an agent pushed off
+// its search's band, a new goal) they cost a search, so they are asked for in parallel over
+// agents. Under a step time limit that loop checks the clock too; cut short, the step skips the
+// check (false: the step is the fallback's).
+bool FhhfPlanner::watch_progress(const Budget& budget) {
+  if (stall_steps_ == 0) return true;
+  const int n = int(current_.size());
+  goal_dist_.resize(size_t(n));
+  std::atomic<bool> stop{false};
+  mapfbench::parallel_for(tbb::blocked_range<int>(0, n, 64), [&](const tbb::blocked_range<int>& r) {
+    for (int a = r.begin(); a < r.end(); ++a) {
+      if (cut(budget, stop)) return;
+      goal_dist_[size_t(a)] = dist_->get(a, current_[size_t(a)]);
+    }
+  });
+  if (stop.load()) return false;
   int64_t sum = 0;
-  for (size_t a = 0; a < current_.size(); ++a) sum += dist_->get(int(a), current_[a]);
+  for (int32_t d : goal_dist_) sum += d;
   if (sum < best_distance_sum_) {
     best_distance_sum_ = sum;
     stalled_ = 0;
-    return;
+    return true;
   }
-  if (++stalled_ < stall_steps_ || hold_ > 0) return;
+  if (++stalled_ < stall_steps_ || hold_ > 0) return true;
   ++totals_.stall_fallbacks;
   stalled_ = 0;
   hold_ = fallback_hold_ < 0 ? horizon_ : fallback_hold_;
+  return true;
 }
 
-// ① Individual H-step plans, in parallel over agents.
-void FhhfPlanner::plan_individually(const StageContext& ctx) {
+// ① Individual H-step plans, in parallel over agents. Under a step time limit the chunks check
+// the clock: one long stage (new far goals in lifelong runs, the first step on a large map) must
+// not overrun the step, the fallback takes it instead.
+bool FhhfPlanner::plan_individually(const StageContext& ctx, const Budget& budget) {
   const int n = int(current_.size());
   replan_ok_.assign(size_t(n), 1);
+  std::atomic<bool> stop{false};
   mapfbench::parallel_for(tbb::blocked_range<int>(0, n, 8), [&](const tbb::blocked_range<int>& r) {
-    for (int a = r.begin(); a < r.end(); ++a)
+    for (int a = r.begin(); a < r.end(); ++a) {
+      if (cut(budget, stop)) return;
       replan_ok_[size_t(a)] = individual_->plan(ctx, a, SpaceTimeObstacles{}, paths_.row(a));
+    }
   });
+  return !stop.load();
 }
 
 // ② Conflict detection; conflict-free agents committed, the rest replanned around them.
-void FhhfPlanner::commit_conflict_free(const StageContext& ctx) {
+bool FhhfPlanner::commit_conflict_free(const StageContext& ctx, const Budget& budget) {
   const int n = int(current_.size());
   detector_->detect(ctx, all_, paths_, conflicts_);
   std::fill(committed_.begin(), committed_.end(), 0);
@@ -246,18 +271,21 @@ void FhhfPlanner::commit_conflict_free(const StageContext& ctx) {
   dense_ = dense_agents_ > 0 && int(remaining_.size()) > dense_agents_;
   pairs_ = conflicts_.pairs;
   for (int round = 0; round < replan_rounds_ && !remaining_.empty() && !dense_; ++round)
-    replan_around_committed(ctx);
+    if (!replan_around_committed(ctx, budget)) return false;
   totals_.finalized_stage2 += n - int64_t(remaining_.size());
+  return true;
 }
 
 // One round of stage ②'s replanning: the remaining agents replanned in parallel around the
 // committed ones; those conflict-free among themselves too are committed.
-void FhhfPlanner::replan_around_committed(const StageContext& ctx) {
+bool FhhfPlanner::replan_around_committed(const StageContext& ctx, const Budget& budget) {
   const SpaceTimeObstacles obstacles(&committed_table_);
   const int m = int(remaining_.size());
   replan_ok_.assign(size_t(m), 0);
+  std::atomic<bool> stop{false};
   mapfbench::parallel_for(tbb::blocked_range<int>(0, m, 4), [&](const tbb::blocked_range<int>& r) {
     for (int i = r.begin(); i < r.end(); ++i) {
+      if (cut(budget, stop)) return;
       const int a = remaining_[size_t(i)];
       // Only a replan that gets closer counts: waiting out the horizon behind a committed agent
       // that will not move is left to the resolver and the congestion module.
@@ -265,6 +293,7 @@ void FhhfPlanner::replan_around_committed(const StageContext& ctx) {
           replanner_->plan(ctx, a, obstacles, paths_.row(a)) && progresses(ctx, a, paths_.row(a));
     }
   });
+  if (stop.load()) return false;
   replanned_.clear();
   for (int i = 0; i < m; ++i)
     if (replan_ok_[size_t(i)]) replanned_.push_back(remaining_[size_t(i)]);
@@ -279,6 +308,7 @@ void FhhfPlanner::replan_around_committed(const StageContext& ctx) {
       remaining_[keep++] = a;
   }
   remaining_.resize(keep);
+  return true;
 }
 
 // ③ Grouping of the still-conflicting agents.
@@ -301,13 +331,17 @@ void FhhfPlanner::group_conflicting(const StageContext& ctx) {
 // ④ Groups replanned in parallel around the committed agents, then committed in group order;
 // a group that clashes with an earlier one (possible with groupers that do not guarantee
 // independence) is treated as failed.
-void FhhfPlanner::resolve_groups(const StageContext& ctx) {
+bool FhhfPlanner::resolve_groups(const StageContext& ctx, const Budget& budget) {
   const int G = groups_.size();
   group_ok_.assign(size_t(G), 0);
+  std::atomic<bool> stop{false};
   mapfbench::parallel_for(tbb::blocked_range<int>(0, G, 1), [&](const tbb::blocked_range<int>& r) {
-    for (int g = r.begin(); g < r.end(); ++g)
+    for (int g = r.begin(); g < r.end(); ++g) {
+      if (cut(budget, stop)) return;
       group_ok_[size_t(g)] = solve_group(ctx, groups_.group(g), /*require_progress=*/true);
+    }
   });
+  if (stop.load()) return false;
   for (int g = 0; g < G; ++g) {
     if (!group_ok_[size_t(g)]) continue;
     const auto members = groups_.group(g);
@@ -318,14 +352,20 @@ void FhhfPlanner::resolve_groups(const StageContext& ctx) {
     }
     for (int a : members) commit(a);
   }
+  return true;
 }
 
 // ⑤ Congestion: failed groups enlarged and retried one by one (each retry sees everything
-// committed so far), bounded by the module. False when it gave up: the step is the fallback's.
-bool FhhfPlanner::relieve_congestion(const StageContext& ctx) {
+// committed so far), bounded by the module. False when it gave up, or under a step time limit
+// when the next group would not fit any more (`cut_`): the step is the fallback's.
+bool FhhfPlanner::relieve_congestion(const StageContext& ctx, const Budget& budget) {
   const int G = groups_.size();
   for (int g = 0; g < G; ++g) {
     if (group_ok_[size_t(g)]) continue;
+    if (late(budget)) {
+      cut_ = true;
+      return false;
+    }
     ++totals_.congestion_events;
     const auto members = groups_.group(g);
     failed_group_.assign(members.begin(), members.end());
@@ -393,6 +433,14 @@ bool FhhfPlanner::late(const Budget& budget) const {
   return budget.remaining_ms() < reserve;
 }
 
+bool FhhfPlanner::cut(const Budget& budget, std::atomic<bool>& flag) const {
+  if (!budget.has_step_time_limit()) return false;
+  if (flag.load(std::memory_order_relaxed)) return true;
+  if (!late(budget)) return false;
+  flag.store(true, std::memory_order_relaxed);
+  return true;
+}
+
 bool FhhfPlanner::pibt_around_committed() {
   const int n = int(current_.size());
   // Agents resting on their goals stay free: fixed, they would block a corridor forever (the
@@ -409,6 +457,7 @@ bool FhhfPlanner::pibt_around_committed() {
 }
 
 void FhhfPlanner::record_stage_times(const std::array<double, kNumStages>& ms) {
+  step_budget_ = nullptr;
   ++totals_.steps;
   for (int s = 0; s < kNumStages; ++s) {
     totals_.stage_ms[size_t(s)] += ms[size_t(s)];
@@ -468,10 +517,36 @@ bool FhhfPlanner::merge_first_step() {
 }
 
 void FhhfPlanner::fallback_step() {
-  // One-step PIBT over all agents without constraints always yields a valid step.
+  // One-step PIBT over all agents without constraints always yields a valid step, whatever
+  // distances it is given. Under a step time limit, once less than kEstimateReserve of the
+  // limit is left, a distance the oracle does not know without searching is estimated by its
+  // admissible heuristic instead (`fallback_estimates`): an unknown distance can cost a search
+  // across the map (a new goal), and the step must end in time. Without a limit it never is.
+  // The agents first in priority order (kExactShare of them) always get exact distances, so
+  // every agent, its priority rising while it is away from its goal, gets them in turn and
+  // the run progresses even under a limit no step can meet.
   priorities_.sort(order_);
   std::fill(next_.begin(), next_.end(), kernels::PibtKernel::kUndecided);
-  auto d = [&](int i, int32_t c) { return dist_->get(i, c); };
+  const Budget* budget = step_budget_;
+  const bool timed = budget != nullptr && budget->has_step_time_limit();
+  const double reserve = timed ? kEstimateReserve * budget->step_time_limit_ms() : 0.0;
+  if (timed) {
+    exact_.assign(order_.size(), 0);
+    const size_t first = order_.size() / kExactShare + 1;
+    for (size_t k = 0; k < std::min(first, order_.size()); ++k) exact_[size_t(order_[k])] = 1;
+  }
+  bool hurry = false;
+  auto d = [&](int i, int32_t c) {
+    if (timed && !exact_[size_t(i)]) {
+      if (const int32_t k = dist_->peek(i, c); k >= 0) return k;
+      if (hurry || budget->remaining_ms() < reserve) {
+        hurry = true;
+        ++totals_.fallback_estimates;
+        return dist_->estimate(i, c);
+      }
+    }
+    return dist_->get(i, c);
+  };
   kernel_->step(current_, next_, order_, d, seed_, t_);
 }
 
@@ -502,11 +577,13 @@ Json FhhfPlanner::stats() const {
   j["dense_steps"] = totals_.dense_steps;
   j["dense_unconstrained_steps"] = totals_.dense_unconstrained;
   j["deadline_fallbacks"] = totals_.deadline_fallbacks;
+  j["fallback_estimates"] = totals_.fallback_estimates;
   j["stage_ms_mean"] = stage_mean;
   j["stage_ms_max"] = stage_max;
   j["refiner"] = refiner_->stats();
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;
   j["distance_landmarks"] = dist_ ? dist_->num_landmarks() : 0;
+  j["distance_bfs_agents"] = dist_ ? dist_->bfs_searches() : 0;
   j["distance_local_answers"] = dist_ ? dist_->local_answers() : 0;
   j["distance_local_expansions"] = dist_ ? dist_->local_expansions() : 0;
   if (dist_ && dist_->goal_cache_hits() > 0) j["goal_cache_hits"] = dist_->goal_cache_hits();

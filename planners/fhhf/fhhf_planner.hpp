@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -47,17 +48,22 @@ class FhhfPlanner final : public OnlinePlanner {
 
   StageContext context();
   // The stages of one step, in the paper's order.
-  void watch_progress();  // before ①: hands a stalled run to the fallback (not the paper's)
-  void plan_individually(const StageContext& ctx);                   // ①
-  void commit_conflict_free(const StageContext& ctx);                // ②
-  void replan_around_committed(const StageContext& ctx);             // ②, one round
-  void group_conflicting(const StageContext& ctx);                   // ③
-  void resolve_groups(const StageContext& ctx);                      // ④
-  bool relieve_congestion(const StageContext& ctx);                  // ⑤; false: gave up
+  bool watch_progress(const Budget& budget);  // before ①: a stalled run to the fallback
+  // Stages ①, ②, ④ and ⑤ stop early under a per-step time limit (see late()); they return
+  // false when they did (⑤ also when the congestion module gave up: `cut_` tells which).
+  bool plan_individually(const StageContext& ctx, const Budget& budget);        // ①
+  bool commit_conflict_free(const StageContext& ctx, const Budget& budget);     // ②
+  bool replan_around_committed(const StageContext& ctx, const Budget& budget);  // ②, one round
+  void group_conflicting(const StageContext& ctx);                              // ③
+  bool resolve_groups(const StageContext& ctx, const Budget& budget);           // ④
+  bool relieve_congestion(const StageContext& ctx, const Budget& budget);       // ⑤
   void refine_plans(const StageContext& ctx, const Budget& budget);  // after ⑤ (not the paper's)
   void execute_first_step(bool fallback);                            // ⑥
   const Config& finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms, Shortcut why);
   bool late(const Budget& budget) const;
+  // late(), checked from inside a parallel stage per chunk of agents or groups: once it was
+  // true the chunks left skip their work. Always false without a step time limit.
+  bool cut(const Budget& budget, std::atomic<bool>& flag) const;
   bool pibt_around_committed();
   void record_stage_times(const std::array<double, kNumStages>& ms);
 
@@ -96,10 +102,16 @@ class FhhfPlanner final : public OnlinePlanner {
   Config current_;
   Config next_;
   int t_ = 0;
-  int hold_ = 0;                   // steps the fallback keeps control for
-  int64_t best_distance_sum_ = 0;  // lowest sum of goal distances so far (watch_progress)
-  int stalled_ = 0;                // steps since it was reached
-  bool dense_ = false;             // this step's conflicts percolated (stage ②)
+  int hold_ = 0;                         // steps the fallback keeps control for
+  int64_t best_distance_sum_ = 0;        // lowest sum of goal distances so far (watch_progress)
+  int stalled_ = 0;                      // steps since it was reached
+  bool dense_ = false;                   // this step's conflicts percolated (stage ②)
+  bool cut_ = false;                     // a stage of this step stopped at the time limit
+  const Budget* step_budget_ = nullptr;  // the budget of the step running (fallback_step)
+  // Share of the step time limit below which the fallback estimates unknown distances.
+  static constexpr double kEstimateReserve = 0.1;
+  static constexpr size_t kExactShare = 16;  // 1 / share of the agents with exact distances
+  std::vector<uint8_t> exact_;               // fallback_step: this agent's distances exact
   double pibt_step_ms_ = -1;  // recent cost of one PIBT step over everyone (only read by late())
   std::optional<DistanceOracle> dist_;
   std::optional<kernels::PibtKernel> kernel_;  // the fallback's
@@ -118,6 +130,7 @@ class FhhfPlanner final : public OnlinePlanner {
   std::vector<uint8_t> group_ok_;
   std::vector<int> failed_group_;
   std::vector<int> order_;
+  std::vector<int32_t> goal_dist_;  // watch_progress: each agent's distance where it stands
 
   // Statistics since reset().
   struct Totals {
@@ -137,6 +150,7 @@ class FhhfPlanner final : public OnlinePlanner {
     int64_t dense_steps = 0;          // steps whose conflicts percolated (dense_agents)
     int64_t dense_unconstrained = 0;  // of those, PIBT without the committed agents' steps
     int64_t deadline_fallbacks = 0;   // steps cut short by the per-step time limit (late())
+    int64_t fallback_estimates = 0;   // fallback distances estimated to end a step in time
     std::array<double, kNumStages> stage_ms{};
     std::array<double, kNumStages> stage_ms_max{};
   } totals_;

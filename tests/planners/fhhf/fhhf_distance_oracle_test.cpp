@@ -109,5 +109,57 @@ TEST(FhhfDistanceOracle, ExploresFarLessThanBfsForOneQuery) {
   EXPECT_LT(total, int64_t(inst.num_agents()) * inst.grid->num_passable() / 4);
 }
 
+// Lifelong goal changes: the new goal's search is a lazy BFS, exact (against a full BFS of the
+// new goals, unreachable cells included), and a goal that comes back takes its cached search.
+TEST(FhhfDistanceOracle, GoalChangesStayExact) {
+  const Instance inst = testing::random_instance(48, 40, 0.25, 16, 11);
+  const Grid& g = *inst.grid;
+  DistanceOracle oracle(g, inst.goals);
+  SplitMix64 rng(11);
+  std::vector<int32_t> goals(inst.goals.begin(), inst.goals.end());
+  for (int round = 0; round < 3; ++round) {
+    // Each agent takes another agent's goal (a rotation), then its own again.
+    std::vector<int32_t> next(goals.size());
+    for (size_t a = 0; a < goals.size(); ++a)
+      next[a] = round == 2 ? inst.goals[a] : goals[(a + 1) % goals.size()];
+    for (size_t a = 0; a < goals.size(); ++a) oracle.set_goal(int(a), next[a]);
+    goals = next;
+    DistanceTable bfs(g, goals);
+    int unreachable = 0;
+    for (int q = 0; q < 3000; ++q) {
+      const int a = int(rng.below(uint64_t(goals.size())));
+      const int32_t c = int32_t(rng.below(uint64_t(g.size())));
+      if (!g.passable(c)) continue;
+      const int32_t want = bfs.get(a, c);
+      EXPECT_EQ(oracle.get(a, c), want) << "round " << round << " agent " << a << " cell " << c;
+      EXPECT_EQ(oracle.peek(a, c), want);
+      EXPECT_LE(oracle.estimate(a, c), want);
+      unreachable += want == Distances::kInf ? 1 : 0;
+    }
+    EXPECT_GT(unreachable, 0);
+  }
+  // Rounds 1 and 2 found the searches of goals used before in the cache.
+  EXPECT_GT(oracle.goal_cache_hits(), 0);
+  EXPECT_GT(oracle.bfs_searches(), 0);
+}
+
+// An agent's reverse A* that has expanded past the switch point is replaced by a lazy BFS
+// (random queries all over the map force it), and its answers stay exact.
+TEST(FhhfDistanceOracle, ExpensiveSearchesBecomeBfsAndStayExact) {
+  const Instance inst = testing::random_instance(64, 64, 0.2, 8, 12);
+  const Grid& g = *inst.grid;
+  DistanceOracle oracle(g, inst.goals);
+  DistanceTable bfs(g, inst.goals);
+  SplitMix64 rng(12);
+  EXPECT_EQ(oracle.bfs_searches(), 0);
+  for (int q = 0; q < 4000; ++q) {
+    const int a = int(rng.below(uint64_t(inst.num_agents())));
+    const int32_t c = int32_t(rng.below(uint64_t(g.size())));
+    if (!g.passable(c)) continue;
+    EXPECT_EQ(oracle.get(a, c), bfs.get(a, c));
+  }
+  EXPECT_EQ(oracle.bfs_searches(), inst.num_agents());
+}
+
 }  // namespace
 }  // namespace mapfbench::fhhf

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <optional>
+
 #include "tests/planners/fhhf/fhhf_test_support.hpp"
 
 namespace mapfbench::fhhf {
@@ -140,9 +142,37 @@ TEST(FhhfPlanner, StepTimeLimitFallsBackInTimeAndCountsIt) {
   EXPECT_EQ(stats["deadline_fallbacks"].get<int>(),
             stats["steps"].get<int>() - stats["fallback_held_steps"].get<int>())
       << stats.dump();
+  // The fallback ran out of time too: distances it did not know were estimated (and the
+  // agents first in priority order still got exact ones, so the run was solved).
+  EXPECT_GT(stats["fallback_estimates"].get<int64_t>(), 0) << stats.dump();
   const auto free_run = run_fhhf(inst, {}, 1);
   ASSERT_EQ(free_run.result.status, Status::solved) << free_run.result.message;
   EXPECT_EQ(free_run.result.stats["deadline_fallbacks"].get<int>(), 0);
+  EXPECT_EQ(free_run.result.stats["fallback_estimates"].get<int64_t>(), 0);
+}
+
+TEST(FhhfPlanner, StepTimeLimitCutsTheFirstStageShort) {
+  // Agents with far goals on a large open map: stage 1 of the first step is every agent's first
+  // distance search. Under a limit already over when the stage starts, the stage stops at its
+  // first clock check instead of searching for everyone, and the step is the fallback's, which
+  // searches only for the agents first in priority order (the others' distances estimated).
+  const Instance inst = random_instance(160, 160, 0.05, 320, 3);
+  auto first_step = [&](std::optional<double> limit) {
+    auto planner = testing::make_fhhf({{"stall_steps", "0"}});
+    planner->reset(inst);
+    Budget budget = Budget::seconds(60);
+    if (limit) budget.with_step_time_limit(*limit);
+    budget.begin_step(Clock::now());
+    const Config next = planner->step(budget);
+    EXPECT_FALSE(TransitionChecker(*inst.grid).check(inst.starts, next, 0).has_value());
+    return planner->stats();
+  };
+  const Json rushed = first_step(1e-6), free_run = first_step(std::nullopt);
+  EXPECT_EQ(rushed["deadline_fallbacks"].get<int>(), 1);
+  EXPECT_EQ(free_run["deadline_fallbacks"].get<int>(), 0);
+  EXPECT_LT(rushed["distance_expansions"].get<int64_t>() * 4,
+            free_run["distance_expansions"].get<int64_t>())
+      << rushed.dump() << free_run.dump();
 }
 
 }  // namespace
