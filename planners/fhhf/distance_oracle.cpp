@@ -100,7 +100,8 @@ thread_local LocalScratch local_scratch;
 
 }  // namespace
 
-DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks)
+DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks,
+                               int32_t bfs_first_cells)
     : grid_(&grid), goals_(goals.begin(), goals.end()), searches_(goals.size()) {
   if (uint64_t(grid.size()) > kCellMask) throw Error("fhhf distance oracle: map too large");
   x_.resize(size_t(grid.size()));
@@ -134,6 +135,7 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
       if (grid.passable(c)) passable_index_[size_t(c)] = passable_count_++;
     bfs_allowed_ = true;
     bfs_switch_ = std::max<int64_t>(kBfsSwitch, passable / 32);
+    bfs_first_ = passable <= bfs_first_cells;
   }
 }
 
@@ -386,7 +388,13 @@ void DistanceOracle::retarget(Search& s, int32_t target) {
 int32_t DistanceOracle::get(int agent, int32_t cell) {
   Search& s = searches_[size_t(agent)];
   if (!s.bfs.empty()) return bfs_get(agent, s, cell);
-  if (s.table == nullptr) init(agent, s, goals_[size_t(agent)]);
+  if (s.table == nullptr) {
+    if (bfs_first_ && !s.no_bfs) {
+      init_bfs(s, goals_[size_t(agent)]);
+      return bfs_get(agent, s, cell);
+    }
+    init(agent, s, goals_[size_t(agent)]);
+  }
   if (const int32_t d = known_and_mark(s, cell); d >= 0) return d;
   if (s.exhausted) return kInf;
   if (bfs_allowed_ && !s.no_bfs && s.expanded + s.local_expanded >= bfs_switch_) {

@@ -51,8 +51,16 @@ class DistanceOracle final : public Distances {
   // Slot value flag: an open cell whose g is proven exact.
   static constexpr int32_t kExact = int32_t(1) << 30;
 
-  // `landmarks`: how many landmarks the heuristic uses (0: Manhattan only).
-  DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks = 8);
+  // On maps with at most this many passable cells every search is a BFS from the start: a
+  // whole BFS costs less there than the reverse A*'s bookkeeping for the first queries
+  // (measured: the first step on 32 x 32 to 128 x 128 maps; above, the warehouses and the
+  // 256 x 256 cities lose).
+  static constexpr int32_t kBfsFirstCells = 16384;
+
+  // `landmarks`: how many landmarks the heuristic uses (0: Manhattan only). `bfs_first_cells`:
+  // see kBfsFirstCells (0: always start with the reverse A*, as the tests of the A* do).
+  DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks = 8,
+                 int32_t bfs_first_cells = kBfsFirstCells);
 
   // Exact 4-connected distance from `cell` to the agent's goal (kInf when unreachable).
   int32_t get(int agent, int32_t cell) override;
@@ -120,7 +128,7 @@ class DistanceOracle final : public Distances {
   static constexpr uint16_t kUnseen16 = 0xffff;
   // Memory the BFS tables of all agents at once may take; above it, goal changes keep the
   // reverse A* (huge maps with many agents).
-  static constexpr size_t kBfsMaxBytes = size_t(512) << 20;
+  static constexpr size_t kBfsMaxBytes = size_t(1) << 30;
   // Expansions after which a reverse A* is replaced by the BFS: at least this many, and at least
   // an eighth of the passable cells (an A* expansion costs several BFS ones).
   static constexpr int64_t kBfsSwitch = 1024;
@@ -180,6 +188,7 @@ class DistanceOracle final : public Distances {
   std::vector<int32_t> passable_index_;  // cell -> index among passable cells, -1 blocked (BFS)
   int32_t passable_count_ = 0;
   bool bfs_allowed_ = false;
+  bool bfs_first_ = false;  // every search a BFS (small maps, see kBfsFirstCells)
   int64_t bfs_switch_ = 0;
   int64_t retired_expansions_ = 0;
   int64_t retired_local_answers_ = 0, retired_local_expanded_ = 0;

@@ -19,7 +19,7 @@ TEST_P(FhhfDistanceOracleLandmarks, MatchesFullBfsOnRandomQueries) {
   for (uint64_t seed : {1u, 2u, 3u}) {
     const Instance inst = testing::random_instance(40, 30, 0.25, 20, seed);
     const Grid& g = *inst.grid;
-    DistanceOracle oracle_engine(g, inst.goals, GetParam());
+    DistanceOracle oracle_engine(g, inst.goals, GetParam(), /*bfs_first_cells=*/0);
     DistanceTable bfs_engine(g, inst.goals);
     Distances& oracle = oracle_engine;
     Distances& bfs = bfs_engine;
@@ -56,7 +56,7 @@ TEST(FhhfDistanceOracle, LandmarksCutTheExpansionsOnAMaze) {
   }
   const Instance inst = mapfbench::testing::make_instance(mapfbench::testing::grid_from_rows(rows),
                                                           {{0, 0}}, {{0, 20}});
-  DistanceOracle manhattan(*inst.grid, inst.goals, 0), landmarks(*inst.grid, inst.goals, 8);
+  DistanceOracle manhattan(*inst.grid, inst.goals, 0, 0), landmarks(*inst.grid, inst.goals, 8, 0);
   const int32_t start = inst.starts[0];
   ASSERT_EQ(manhattan.get(0, start), landmarks.get(0, start));
   EXPECT_LT(landmarks.expansions(0), manhattan.expansions(0));
@@ -70,7 +70,7 @@ TEST(FhhfDistanceOracle, LocalAnswersAroundTheStartAreExact) {
   for (uint64_t seed : {4u, 5u}) {
     const Instance inst = testing::random_instance(64, 64, 0.2, 30, seed);
     const Grid& g = *inst.grid;
-    DistanceOracle oracle(g, inst.goals);
+    DistanceOracle oracle(g, inst.goals, 8, /*bfs_first_cells=*/0);
     DistanceTable bfs(g, inst.goals);
     SplitMix64 rng(seed);
     for (int a = 0; a < inst.num_agents(); ++a) {
@@ -99,7 +99,7 @@ TEST(FhhfDistanceOracle, LocalAnswersAroundTheStartAreExact) {
 
 TEST(FhhfDistanceOracle, ExploresFarLessThanBfsForOneQuery) {
   const Instance inst = testing::random_instance(64, 64, 0.1, 50, 7);
-  DistanceOracle oracle(*inst.grid, inst.goals);
+  DistanceOracle oracle(*inst.grid, inst.goals, 8, /*bfs_first_cells=*/0);
   int64_t total = 0;
   for (int a = 0; a < inst.num_agents(); ++a) {
     oracle.get(a, inst.starts[size_t(a)]);
@@ -114,7 +114,7 @@ TEST(FhhfDistanceOracle, ExploresFarLessThanBfsForOneQuery) {
 TEST(FhhfDistanceOracle, GoalChangesStayExact) {
   const Instance inst = testing::random_instance(48, 40, 0.25, 16, 11);
   const Grid& g = *inst.grid;
-  DistanceOracle oracle(g, inst.goals);
+  DistanceOracle oracle(g, inst.goals, 8, /*bfs_first_cells=*/0);  // goal changes start a BFS
   SplitMix64 rng(11);
   std::vector<int32_t> goals(inst.goals.begin(), inst.goals.end());
   for (int round = 0; round < 3; ++round) {
@@ -148,7 +148,7 @@ TEST(FhhfDistanceOracle, GoalChangesStayExact) {
 TEST(FhhfDistanceOracle, ExpensiveSearchesBecomeBfsAndStayExact) {
   const Instance inst = testing::random_instance(64, 64, 0.2, 8, 12);
   const Grid& g = *inst.grid;
-  DistanceOracle oracle(g, inst.goals);
+  DistanceOracle oracle(g, inst.goals, 8, /*bfs_first_cells=*/0);
   DistanceTable bfs(g, inst.goals);
   SplitMix64 rng(12);
   EXPECT_EQ(oracle.bfs_searches(), 0);
@@ -157,6 +157,21 @@ TEST(FhhfDistanceOracle, ExpensiveSearchesBecomeBfsAndStayExact) {
     const int32_t c = int32_t(rng.below(uint64_t(g.size())));
     if (!g.passable(c)) continue;
     EXPECT_EQ(oracle.get(a, c), bfs.get(a, c));
+  }
+  EXPECT_EQ(oracle.bfs_searches(), inst.num_agents());
+}
+
+// On a small map every search is a BFS from the first query on (kBfsFirstCells): exact too.
+TEST(FhhfDistanceOracle, SmallMapsSearchByBfsFromTheStart) {
+  const Instance inst = testing::random_instance(40, 30, 0.25, 20, 13);
+  const Grid& g = *inst.grid;
+  DistanceOracle oracle(g, inst.goals);
+  DistanceTable bfs(g, inst.goals);
+  for (int a = 0; a < inst.num_agents(); ++a) {
+    for (int32_t c = 0; c < g.size(); c += 7)
+      if (g.passable(c)) {
+        EXPECT_EQ(oracle.get(a, c), bfs.get(a, c)) << a << " " << c;
+      }
   }
   EXPECT_EQ(oracle.bfs_searches(), inst.num_agents());
 }
