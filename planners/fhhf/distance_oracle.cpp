@@ -397,7 +397,9 @@ int32_t DistanceOracle::get(int agent, int32_t cell) {
   }
   if (const int32_t d = known_and_mark(s, cell); d >= 0) return d;
   if (s.exhausted) return kInf;
-  if (bfs_allowed_ && !s.no_bfs && s.expanded + s.local_expanded >= bfs_switch_) {
+  if (s.first_cost < 0 && s.expanded > 0) s.first_cost = s.expanded;  // at its second query
+  if (bfs_allowed_ && !s.no_bfs &&
+      s.expanded + s.local_expanded - std::max<int64_t>(0, s.first_cost) >= bfs_switch_) {
     const int64_t expanded = s.expanded;  // the work done stays counted
     init_bfs(s, s.goal);
     s.expanded = expanded;

@@ -119,7 +119,8 @@ class DistanceOracle final : public Distances {
     int32_t target = -1;
     int32_t goal = -1;
     bool exhausted = false;
-    bool no_bfs = false;  // its BFS overflowed 16 bits: reverse A* for this goal
+    bool no_bfs = false;      // its BFS overflowed 16 bits: reverse A* for this goal
+    int64_t first_cost = -1;  // expansions of its first query (not a reason to switch)
     int64_t expanded = 0;
     int64_t local_answers = 0;
     int64_t local_expanded = 0;
@@ -129,8 +130,9 @@ class DistanceOracle final : public Distances {
   // Memory the BFS tables of all agents at once may take; above it, goal changes keep the
   // reverse A* (huge maps with many agents).
   static constexpr size_t kBfsMaxBytes = size_t(1) << 30;
-  // Expansions after which a reverse A* is replaced by the BFS: at least this many, and at least
-  // an eighth of the passable cells (an A* expansion costs several BFS ones).
+  // Expansions after which a reverse A* is replaced by the BFS, not counting its first query
+  // (which every agent needs, and which the A* answers along a band): at least this many, and
+  // at least 1/32 of the passable cells (an A* expansion costs several BFS ones).
   static constexpr int64_t kBfsSwitch = 1024;
 
   void init(int agent, Search& s, int32_t goal);
