@@ -66,6 +66,12 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
           "giant group: the step is then one PIBT step over them with the committed agents' "
           "first steps fixed (0: never). Above the paper's densities",
           at_least(0))),
+      dense_recheck_(params.get<int>(
+          "dense_recheck", 1,
+          "after a step whose conflicts percolated (dense_agents), the next dense_recheck - 1 "
+          "steps skip stages 1-5 and are one PIBT step over everyone (stage 1 of a dense step "
+          "plans every agent for H steps to commit a few); 1: every step checks",
+          at_least(1))),
       stall_steps_(params.get<int>(
           "stall_steps", 30,
           "when the sum of the agents' goal distances has not reached a new minimum for this "
@@ -111,6 +117,7 @@ void FhhfPlanner::reset(const Instance& instance) {
   next_.assign(size_t(n), 0);
   t_ = 0;
   hold_ = 0;
+  dense_skip_ = 0;
   best_distance_sum_ = std::numeric_limits<int64_t>::max();
   stalled_ = 0;
   pibt_step_ms_ = -1;
@@ -175,6 +182,7 @@ const Config& FhhfPlanner::step(const Budget& budget) {
   const bool watched = watch_progress(budget);
   if (hold_ > 0) return finish_step(t0, ms, kHeld);
   if (!watched) return finish_step(t0, ms, kLate);
+  if (dense_skip_ > 0) return finish_step(t0, ms, kDenseSkip);
   const StageContext ctx = context();
   const bool planned = plan_individually(ctx, budget);  // ①
   ms[kIndividual] = ms_since(t0);
@@ -269,6 +277,7 @@ bool FhhfPlanner::commit_conflict_free(const StageContext& ctx, const Budget& bu
   }
   totals_.finalized_stage1 += n - int64_t(remaining_.size());
   dense_ = dense_agents_ > 0 && int(remaining_.size()) > dense_agents_;
+  if (dense_) dense_skip_ = dense_recheck_ - 1;
   pairs_ = conflicts_.pairs;
   for (int round = 0; round < replan_rounds_ && !remaining_.empty() && !dense_; ++round)
     if (!replan_around_committed(ctx, budget)) return false;
@@ -409,6 +418,9 @@ const Config& FhhfPlanner::finish_step(Clock::time_point t0, std::array<double, 
     if (why == kHeld) {
       --hold_;
       ++totals_.held_steps;
+    } else if (why == kDenseSkip) {
+      --dense_skip_;
+      ++totals_.dense_skipped;
     } else {
       ++totals_.deadline_fallbacks;
     }
@@ -576,6 +588,7 @@ Json FhhfPlanner::stats() const {
   j["stall_fallbacks"] = totals_.stall_fallbacks;
   j["dense_steps"] = totals_.dense_steps;
   j["dense_unconstrained_steps"] = totals_.dense_unconstrained;
+  j["dense_skipped_steps"] = totals_.dense_skipped;
   j["deadline_fallbacks"] = totals_.deadline_fallbacks;
   j["fallback_estimates"] = totals_.fallback_estimates;
   j["stage_ms_mean"] = stage_mean;

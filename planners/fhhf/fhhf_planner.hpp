@@ -44,7 +44,8 @@ class FhhfPlanner final : public OnlinePlanner {
 
  private:
   enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kRefine, kMerge, kNumStages };
-  enum Shortcut { kHeld, kDense, kLate };  // why a step ends in one PIBT step (finish_step)
+  // Why a step ends in one PIBT step (finish_step).
+  enum Shortcut { kHeld, kDense, kDenseSkip, kLate };
 
   StageContext context();
   // The stages of one step, in the paper's order.
@@ -86,6 +87,7 @@ class FhhfPlanner final : public OnlinePlanner {
   bool fallback_swap_;
   int fallback_hold_;
   int dense_agents_;
+  int dense_recheck_;
   int stall_steps_;
   int landmarks_;
   std::unique_ptr<IndividualPlanner> individual_;
@@ -102,7 +104,8 @@ class FhhfPlanner final : public OnlinePlanner {
   Config current_;
   Config next_;
   int t_ = 0;
-  int hold_ = 0;                         // steps the fallback keeps control for
+  int hold_ = 0;        // steps the fallback keeps control for
+  int dense_skip_ = 0;  // steps left that skip the stages after a dense one (dense_recheck)
   int64_t best_distance_sum_ = 0;        // lowest sum of goal distances so far (watch_progress)
   int stalled_ = 0;                      // steps since it was reached
   bool dense_ = false;                   // this step's conflicts percolated (stage ②)
@@ -149,6 +152,7 @@ class FhhfPlanner final : public OnlinePlanner {
     int64_t stall_fallbacks = 0;      // times the livelock guard handed control to it
     int64_t dense_steps = 0;          // steps whose conflicts percolated (dense_agents)
     int64_t dense_unconstrained = 0;  // of those, PIBT without the committed agents' steps
+    int64_t dense_skipped = 0;        // steps after them without stages (dense_recheck)
     int64_t deadline_fallbacks = 0;   // steps cut short by the per-step time limit (late())
     int64_t fallback_estimates = 0;   // fallback distances estimated to end a step in time
     std::array<double, kNumStages> stage_ms{};

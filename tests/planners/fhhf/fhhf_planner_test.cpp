@@ -128,6 +128,33 @@ TEST(FhhfPlanner, PercolatedConflictsTakeOnePibtStepAroundTheCommitted) {
   // Off (0), the same instance goes through grouping on every step.
   const auto off = run_fhhf(inst, {{"dense_agents", "0"}}, 3);
   EXPECT_EQ(off.result.stats["dense_steps"].get<int>(), 0);
+  EXPECT_EQ(stats["dense_skipped_steps"].get<int>(), 0);  // dense_recheck 1: every step checks
+}
+
+TEST(FhhfPlanner, DenseRecheckSkipsTheStagesBetweenChecks) {
+  // With dense_recheck 4, each percolated step is followed by three steps of one PIBT step over
+  // everyone without stages 1-5 (unless the run ends first); still valid and the same at 1 and
+  // 2 threads.
+  const Instance inst = random_instance(32, 32, 0.1, 150, 5);
+  auto solve_in = [&](int threads) {
+    PlanResult r;
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      r = run_fhhf(inst, {{"dense_agents", "10"}, {"dense_recheck", "4"}}, 3).result;
+    });
+    return r;
+  };
+  const PlanResult one = solve_in(1);
+  const PlanResult two = solve_in(2);
+  ASSERT_EQ(one.status, Status::solved) << one.message;
+  EXPECT_FALSE(validate(inst, one.solution));
+  EXPECT_TRUE(one.solution == two.solution) << "solutions differ between 1 and 2 threads";
+  const int dense = one.stats["dense_steps"].get<int>();
+  const int skipped = one.stats["dense_skipped_steps"].get<int>();
+  EXPECT_GT(dense, 0) << one.stats.dump();
+  EXPECT_GT(skipped, 0);
+  EXPECT_LE(skipped, 3 * dense);
+  EXPECT_GE(skipped, 3 * (dense - 1));
 }
 
 TEST(FhhfPlanner, StepTimeLimitFallsBackInTimeAndCountsIt) {
