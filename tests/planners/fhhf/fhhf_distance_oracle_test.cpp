@@ -19,7 +19,7 @@ TEST_P(FhhfDistanceOracleLandmarks, MatchesFullBfsOnRandomQueries) {
   for (uint64_t seed : {1u, 2u, 3u}) {
     const Instance inst = testing::random_instance(40, 30, 0.25, 20, seed);
     const Grid& g = *inst.grid;
-    DistanceOracle oracle_engine(g, inst.goals, GetParam());
+    DistanceOracle oracle_engine(g, inst.goals, GetParam(), /*bfs_first_cells=*/0);
     DistanceTable bfs_engine(g, inst.goals);
     Distances& oracle = oracle_engine;
     Distances& bfs = bfs_engine;
@@ -56,7 +56,7 @@ TEST(FhhfDistanceOracle, LandmarksCutTheExpansionsOnAMaze) {
   }
   const Instance inst = mapfbench::testing::make_instance(mapfbench::testing::grid_from_rows(rows),
                                                           {{0, 0}}, {{0, 20}});
-  DistanceOracle manhattan(*inst.grid, inst.goals, 0), landmarks(*inst.grid, inst.goals, 8);
+  DistanceOracle manhattan(*inst.grid, inst.goals, 0, 0), landmarks(*inst.grid, inst.goals, 8, 0);
   const int32_t start = inst.starts[0];
   ASSERT_EQ(manhattan.get(0, start), landmarks.get(0, start));
   EXPECT_LT(landmarks.expansions(0), manhattan.expansions(0));
@@ -70,7 +70,7 @@ TEST(FhhfDistanceOracle, LocalAnswersAroundTheStartAreExact) {
   for (uint64_t seed : {4u, 5u}) {
     const Instance inst = testing::random_instance(64, 64, 0.2, 30, seed);
     const Grid& g = *inst.grid;
-    DistanceOracle oracle(g, inst.goals);
+    DistanceOracle oracle(g, inst.goals, 8, /*bfs_first_cells=*/0);
     DistanceTable bfs(g, inst.goals);
     SplitMix64 rng(seed);
     for (int a = 0; a < inst.num_agents(); ++a) {
@@ -99,7 +99,7 @@ TEST(FhhfDistanceOracle, LocalAnswersAroundTheStartAreExact) {
 
 TEST(FhhfDistanceOracle, ExploresFarLessThanBfsForOneQuery) {
   const Instance inst = testing::random_instance(64, 64, 0.1, 50, 7);
-  DistanceOracle oracle(*inst.grid, inst.goals);
+  DistanceOracle oracle(*inst.grid, inst.goals, 8, /*bfs_first_cells=*/0);
   int64_t total = 0;
   for (int a = 0; a < inst.num_agents(); ++a) {
     oracle.get(a, inst.starts[size_t(a)]);
@@ -107,6 +107,73 @@ TEST(FhhfDistanceOracle, ExploresFarLessThanBfsForOneQuery) {
   }
   // A full BFS would settle every passable cell for every agent.
   EXPECT_LT(total, int64_t(inst.num_agents()) * inst.grid->num_passable() / 4);
+}
+
+// Lifelong goal changes: the new goal's search is a lazy BFS, exact (against a full BFS of the
+// new goals, unreachable cells included), and a goal that comes back takes its cached search.
+TEST(FhhfDistanceOracle, GoalChangesStayExact) {
+  const Instance inst = testing::random_instance(48, 40, 0.25, 16, 11);
+  const Grid& g = *inst.grid;
+  DistanceOracle oracle(g, inst.goals, 8, /*bfs_first_cells=*/0);  // goal changes start a BFS
+  SplitMix64 rng(11);
+  std::vector<int32_t> goals(inst.goals.begin(), inst.goals.end());
+  for (int round = 0; round < 3; ++round) {
+    // Each agent takes another agent's goal (a rotation), then its own again.
+    std::vector<int32_t> next(goals.size());
+    for (size_t a = 0; a < goals.size(); ++a)
+      next[a] = round == 2 ? inst.goals[a] : goals[(a + 1) % goals.size()];
+    for (size_t a = 0; a < goals.size(); ++a) oracle.set_goal(int(a), next[a]);
+    goals = next;
+    DistanceTable bfs(g, goals);
+    int unreachable = 0;
+    for (int q = 0; q < 3000; ++q) {
+      const int a = int(rng.below(uint64_t(goals.size())));
+      const int32_t c = int32_t(rng.below(uint64_t(g.size())));
+      if (!g.passable(c)) continue;
+      const int32_t want = bfs.get(a, c);
+      EXPECT_EQ(oracle.get(a, c), want) << "round " << round << " agent " << a << " cell " << c;
+      EXPECT_EQ(oracle.peek(a, c), want);
+      EXPECT_LE(oracle.estimate(a, c), want);
+      unreachable += want == Distances::kInf ? 1 : 0;
+    }
+    EXPECT_GT(unreachable, 0);
+  }
+  // Rounds 1 and 2 found the searches of goals used before in the cache.
+  EXPECT_GT(oracle.goal_cache_hits(), 0);
+  EXPECT_GT(oracle.bfs_searches(), 0);
+}
+
+// An agent's reverse A* that has expanded past the switch point is replaced by a lazy BFS
+// (random queries all over the map force it), and its answers stay exact.
+TEST(FhhfDistanceOracle, ExpensiveSearchesBecomeBfsAndStayExact) {
+  const Instance inst = testing::random_instance(64, 64, 0.2, 8, 12);
+  const Grid& g = *inst.grid;
+  DistanceOracle oracle(g, inst.goals, 8, /*bfs_first_cells=*/0);
+  DistanceTable bfs(g, inst.goals);
+  SplitMix64 rng(12);
+  EXPECT_EQ(oracle.bfs_searches(), 0);
+  for (int q = 0; q < 4000; ++q) {
+    const int a = int(rng.below(uint64_t(inst.num_agents())));
+    const int32_t c = int32_t(rng.below(uint64_t(g.size())));
+    if (!g.passable(c)) continue;
+    EXPECT_EQ(oracle.get(a, c), bfs.get(a, c));
+  }
+  EXPECT_EQ(oracle.bfs_searches(), inst.num_agents());
+}
+
+// On a small map every search is a BFS from the first query on (kBfsFirstCells): exact too.
+TEST(FhhfDistanceOracle, SmallMapsSearchByBfsFromTheStart) {
+  const Instance inst = testing::random_instance(40, 30, 0.25, 20, 13);
+  const Grid& g = *inst.grid;
+  DistanceOracle oracle(g, inst.goals);
+  DistanceTable bfs(g, inst.goals);
+  for (int a = 0; a < inst.num_agents(); ++a) {
+    for (int32_t c = 0; c < g.size(); c += 7)
+      if (g.passable(c)) {
+        EXPECT_EQ(oracle.get(a, c), bfs.get(a, c)) << a << " " << c;
+      }
+  }
+  EXPECT_EQ(oracle.bfs_searches(), inst.num_agents());
 }
 
 }  // namespace

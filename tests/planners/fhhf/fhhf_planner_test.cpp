@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <optional>
+
 #include "tests/planners/fhhf/fhhf_test_support.hpp"
 
 namespace mapfbench::fhhf {
@@ -126,6 +128,33 @@ TEST(FhhfPlanner, PercolatedConflictsTakeOnePibtStepAroundTheCommitted) {
   // Off (0), the same instance goes through grouping on every step.
   const auto off = run_fhhf(inst, {{"dense_agents", "0"}}, 3);
   EXPECT_EQ(off.result.stats["dense_steps"].get<int>(), 0);
+  EXPECT_EQ(stats["dense_skipped_steps"].get<int>(), 0);  // dense_recheck 1: every step checks
+}
+
+TEST(FhhfPlanner, DenseRecheckSkipsTheStagesBetweenChecks) {
+  // With dense_recheck 4, each percolated step is followed by three steps of one PIBT step over
+  // everyone without stages 1-5 (unless the run ends first); still valid and the same at 1 and
+  // 2 threads.
+  const Instance inst = random_instance(32, 32, 0.1, 150, 5);
+  auto solve_in = [&](int threads) {
+    PlanResult r;
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      r = run_fhhf(inst, {{"dense_agents", "10"}, {"dense_recheck", "4"}}, 3).result;
+    });
+    return r;
+  };
+  const PlanResult one = solve_in(1);
+  const PlanResult two = solve_in(2);
+  ASSERT_EQ(one.status, Status::solved) << one.message;
+  EXPECT_FALSE(validate(inst, one.solution));
+  EXPECT_TRUE(one.solution == two.solution) << "solutions differ between 1 and 2 threads";
+  const int dense = one.stats["dense_steps"].get<int>();
+  const int skipped = one.stats["dense_skipped_steps"].get<int>();
+  EXPECT_GT(dense, 0) << one.stats.dump();
+  EXPECT_GT(skipped, 0);
+  EXPECT_LE(skipped, 3 * dense);
+  EXPECT_GE(skipped, 3 * (dense - 1));
 }
 
 TEST(FhhfPlanner, StepTimeLimitFallsBackInTimeAndCountsIt) {
@@ -140,9 +169,37 @@ TEST(FhhfPlanner, StepTimeLimitFallsBackInTimeAndCountsIt) {
   EXPECT_EQ(stats["deadline_fallbacks"].get<int>(),
             stats["steps"].get<int>() - stats["fallback_held_steps"].get<int>())
       << stats.dump();
+  // The fallback ran out of time too: distances it did not know were estimated (and the
+  // agents first in priority order still got exact ones, so the run was solved).
+  EXPECT_GT(stats["fallback_estimates"].get<int64_t>(), 0) << stats.dump();
   const auto free_run = run_fhhf(inst, {}, 1);
   ASSERT_EQ(free_run.result.status, Status::solved) << free_run.result.message;
   EXPECT_EQ(free_run.result.stats["deadline_fallbacks"].get<int>(), 0);
+  EXPECT_EQ(free_run.result.stats["fallback_estimates"].get<int64_t>(), 0);
+}
+
+TEST(FhhfPlanner, StepTimeLimitCutsTheFirstStageShort) {
+  // Agents with far goals on a large open map: stage 1 of the first step is every agent's first
+  // distance search. Under a limit already over when the stage starts, the stage stops at its
+  // first clock check instead of searching for everyone, and the step is the fallback's, which
+  // searches only for the agents first in priority order (the others' distances estimated).
+  const Instance inst = random_instance(160, 160, 0.05, 320, 3);
+  auto first_step = [&](std::optional<double> limit) {
+    auto planner = testing::make_fhhf({{"stall_steps", "0"}});
+    planner->reset(inst);
+    Budget budget = Budget::seconds(60);
+    if (limit) budget.with_step_time_limit(*limit);
+    budget.begin_step(Clock::now());
+    const Config next = planner->step(budget);
+    EXPECT_FALSE(TransitionChecker(*inst.grid).check(inst.starts, next, 0).has_value());
+    return planner->stats();
+  };
+  const Json rushed = first_step(1e-6), free_run = first_step(std::nullopt);
+  EXPECT_EQ(rushed["deadline_fallbacks"].get<int>(), 1);
+  EXPECT_EQ(free_run["deadline_fallbacks"].get<int>(), 0);
+  EXPECT_LT(rushed["distance_expansions"].get<int64_t>() * 4,
+            free_run["distance_expansions"].get<int64_t>())
+      << rushed.dump() << free_run.dump();
 }
 
 }  // namespace
