@@ -258,6 +258,19 @@ TEST(LifelongRun, GoalChangesAreTheGoalsHandedOverAsErrandsAreFinished) {
   EXPECT_GE(matched, int(out.events.size()) * 9 / 10);
 }
 
+// FHHF's livelock guard watches the sum of goal distances for a new minimum; new goals make
+// that sum jump, so a lifelong run re-bases it at every goal change. Without that the guard
+// would hand every 30th step to the fallback in a run that finishes tasks all the time.
+TEST(LifelongRun, NewGoalsDoNotLookLikeALivelockToFhhf) {
+  const LifelongOutcome out = run_lifelong(generated_spec("fhhf", 24, 300));
+  const Json& r = out.record;
+  ASSERT_EQ(r["status"], "completed") << r.dump();
+  EXPECT_GT(r["tasks_finished"].get<int64_t>(), 20);
+  EXPECT_EQ(r["stats"]["stall_fallbacks"], 0) << r["stats"].dump();
+  EXPECT_EQ(r["stats"]["fallback_held_steps"], 0) << r["stats"].dump();
+  expect_valid(out);
+}
+
 TEST(LifelongRun, SameSeedSameRunAtAnyThreadCount) {
   for (const auto& name : lifelong_planners()) {
     SCOPED_TRACE(name);
