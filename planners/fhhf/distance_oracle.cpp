@@ -98,6 +98,20 @@ struct LocalScratch {
 };
 thread_local LocalScratch local_scratch;
 
+// `count` elements of T, untouched, in `owner`, aligned to and advised onto huge pages.
+template <class T>
+T* huge_array(std::unique_ptr<T[]>& owner, size_t count) {
+  constexpr size_t kHuge = size_t(2) << 20;
+  const size_t bytes = count * sizeof(T) + kHuge;
+  owner = std::make_unique_for_overwrite<T[]>(bytes / sizeof(T) + 1);
+  const uintptr_t raw = reinterpret_cast<uintptr_t>(owner.get());
+  const uintptr_t aligned = (raw + kHuge - 1) & ~(uintptr_t(kHuge) - 1);
+#ifdef MADV_HUGEPAGE
+  madvise(reinterpret_cast<void*>(aligned), bytes - kHuge, MADV_HUGEPAGE);
+#endif
+  return reinterpret_cast<T*>(aligned);
+}
+
 }  // namespace
 
 DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks,
@@ -136,6 +150,18 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     bfs_allowed_ = true;
     bfs_switch_ = std::max<int64_t>(kBfsSwitch, passable / 32);
     bfs_first_ = passable <= bfs_first_cells;
+    passable_offsets_.reserve(size_t(passable_count_) + 1);
+    passable_offsets_.push_back(0);
+    for (int32_t c = 0; c < grid.size(); ++c) {
+      if (!grid.passable(c)) continue;
+      for (int32_t n : grid.neighbors(c)) passable_adjacency_.push_back(passable_index_[size_t(n)]);
+      passable_offsets_.push_back(int32_t(passable_adjacency_.size()));
+    }
+    if (bfs_first_) {
+      const size_t per_agent = size_t(passable_count_);
+      bfs_slab_base_ = huge_array(bfs_slab_, per_agent * goals.size());
+      queue_slab_base_ = huge_array(queue_slab_, per_agent * goals.size());
+    }
   }
 }
 
@@ -247,7 +273,7 @@ const int32_t* DistanceOracle::find(const Search& s, int32_t cell) const {
 }
 
 int32_t DistanceOracle::known(const Search& s, int32_t cell) const {
-  if (!s.bfs.empty()) return bfs_known(s, cell);
+  if (s.bfs != nullptr) return bfs_known(s, cell);
   const int32_t* v = find(s, cell);
   if (v == nullptr) return s.exhausted ? kInf : -1;
   if (*v <= kClosed0) return kClosed0 - *v;
@@ -369,7 +395,7 @@ int32_t DistanceOracle::local_search(Search& s, int32_t cell) {
 
 int32_t DistanceOracle::peek(int agent, int32_t cell) const {
   const Search& s = searches_[size_t(agent)];
-  return s.table == nullptr && s.bfs.empty() ? -1 : known(s, cell);
+  return s.table == nullptr && s.bfs == nullptr ? -1 : known(s, cell);
 }
 
 void DistanceOracle::retarget(Search& s, int32_t target) {
@@ -387,10 +413,10 @@ void DistanceOracle::retarget(Search& s, int32_t target) {
 
 int32_t DistanceOracle::get(int agent, int32_t cell) {
   Search& s = searches_[size_t(agent)];
-  if (!s.bfs.empty()) return bfs_get(agent, s, cell);
+  if (s.bfs != nullptr) return bfs_get(agent, s, cell);
   if (s.table == nullptr) {
     if (bfs_first_ && !s.no_bfs) {
-      init_bfs(s, goals_[size_t(agent)]);
+      init_bfs(s, goals_[size_t(agent)], agent);
       return bfs_get(agent, s, cell);
     }
     init(agent, s, goals_[size_t(agent)]);

@@ -73,6 +73,11 @@ class DistanceOracle final : public Distances {
     return k >= 0 ? k : heuristic(cell, goals_[size_t(agent)]);
   }
 
+  // The heuristic alone (admissible), for a caller that has just peeked in vain.
+  int32_t lower_bound(int agent, int32_t cell) const {
+    return heuristic(cell, goals_[size_t(agent)]);
+  }
+
   int num_agents() const override { return static_cast<int>(searches_.size()); }
   // Landmarks in use: those asked for, or 0 where Manhattan is as good (see build_landmarks).
   int num_landmarks() const { return num_landmarks_; }
@@ -106,11 +111,16 @@ class DistanceOracle final : public Distances {
   // table's g for its cell differs. The first table of every agent is a slice of one shared
   // slab (see slab_), later ones are the agent's own vector.
   struct Search {
-    // Lazy BFS mode (after a goal change): distance per passable cell (kUnseen16 = not yet),
-    // the cells of the frontier still to expand from `head` on. Empty `bfs`: reverse A* mode.
-    std::vector<uint16_t> bfs;
+    // Lazy BFS mode: distance per passable cell (kUnseen16 = not yet) and the passable indices
+    // of the frontier still to expand from `head` on; null `bfs`: reverse A* mode. Either the
+    // agent's slices of the shared BFS slabs (`queue`: room for every passable cell, so it
+    // never moves) or its own vectors (`frontier`, compacted now and then).
+    uint16_t* bfs = nullptr;
+    std::vector<uint16_t> bfs_owned;
+    int32_t* queue = nullptr;
     std::vector<int32_t> frontier;
     size_t head = 0;
+    size_t tail = 0;  // slab queue only
     Slot* table = nullptr;
     std::vector<Slot> owned;
     uint32_t mask = 0;
@@ -137,9 +147,16 @@ class DistanceOracle final : public Distances {
 
   void init(int agent, Search& s, int32_t goal);
   // Lazy BFS mode (distance_oracle_goals.cpp).
-  void init_bfs(Search& s, int32_t goal);
+  // `agent` >= 0: in the agent's slab slices (small maps), else in vectors of its own.
+  void init_bfs(Search& s, int32_t goal, int agent = -1);
   int32_t bfs_get(int agent, Search& s, int32_t cell);
   int32_t bfs_known(const Search& s, int32_t cell) const;
+  // Expands the BFS until passable index `want` has a distance (or the frontier is empty).
+  template <class Queue>
+  void bfs_expand(Search& s, Queue& queue, size_t want);
+  // Moves a search out of the shared slabs into vectors of its own (before the goal cache
+  // keeps it: the agent's slab slices go to its next search).
+  void own_bfs(Search& s) const;
   int32_t* slot(Search& s, int32_t cell);  // finds or inserts (value -1 = new, never seen)
   const int32_t* find(const Search& s, int32_t cell) const;
   void grow(Search& s);
@@ -188,6 +205,15 @@ class DistanceOracle final : public Distances {
   struct GoalCache;
   std::shared_ptr<GoalCache> goal_cache_;
   std::vector<int32_t> passable_index_;  // cell -> index among passable cells, -1 blocked (BFS)
+  // Neighbours in passable-index space (CSR), so the BFS never maps cells back and forth.
+  std::vector<int32_t> passable_offsets_, passable_adjacency_;
+  // Small maps (bfs_first_): every agent's BFS table and queue, one slice per agent, allocated
+  // once untouched and advised onto huge pages (a fresh vector per agent was hundreds of page
+  // faults in the first step, contended between the threads).
+  std::unique_ptr<uint16_t[]> bfs_slab_;
+  std::unique_ptr<int32_t[]> queue_slab_;
+  uint16_t* bfs_slab_base_ = nullptr;
+  int32_t* queue_slab_base_ = nullptr;
   int32_t passable_count_ = 0;
   bool bfs_allowed_ = false;
   bool bfs_first_ = false;  // every search a BFS (small maps, see kBfsFirstCells)

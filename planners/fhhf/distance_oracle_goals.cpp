@@ -25,7 +25,7 @@ struct DistanceOracle::GoalCache {
 
   static size_t bytes_of(const Search& s) {
     return s.owned.capacity() * sizeof(Slot) + s.open.capacity() * sizeof(uint64_t) +
-           s.bfs.capacity() * sizeof(uint16_t) + s.frontier.capacity() * sizeof(int32_t);
+           s.bfs_owned.capacity() * sizeof(uint16_t) + s.frontier.capacity() * sizeof(int32_t);
   }
 };
 
@@ -40,7 +40,8 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
   retired_local_answers_ += s.local_answers;
   retired_local_expanded_ += s.local_expanded;
   s.local_answers = s.local_expanded = 0;
-  if ((s.table != nullptr || !s.bfs.empty()) && !cache.by_goal.count(old_goal)) {
+  if ((s.table != nullptr || s.bfs != nullptr) && !cache.by_goal.count(old_goal)) {
+    own_bfs(s);
     // The agent's first table is a slice of the shared slab, which stays the agent's: a cached
     // search owns its table.
     if (s.table != nullptr && s.owned.empty()) {
@@ -70,17 +71,36 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
   }
   // Otherwise a fresh search: a lazy BFS where the tables fit, else the reverse A* in the
   // agent's slab slice at its next query.
-  if (bfs_allowed_) init_bfs(s, goal);
+  if (bfs_allowed_) init_bfs(s, goal, bfs_first_ ? agent : -1);
 }
 
-void DistanceOracle::init_bfs(Search& s, int32_t goal) {
+void DistanceOracle::own_bfs(Search& s) const {
+  if (s.bfs == nullptr || s.queue == nullptr) return;
+  s.bfs_owned.assign(s.bfs, s.bfs + passable_count_);
+  s.bfs = s.bfs_owned.data();
+  s.frontier.assign(s.queue + s.head, s.queue + s.tail);
+  s.queue = nullptr;
+  s.head = s.tail = 0;
+}
+
+void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
   s.table = nullptr;
   s.owned = {};
   s.open = {};
   s.exhausted = false;
-  s.bfs.assign(size_t(passable_count_), kUnseen16);
-  s.frontier.clear();
-  s.head = 0;
+  s.head = s.tail = 0;
+  if (agent >= 0) {
+    s.bfs_owned = {};
+    s.frontier = {};
+    s.bfs = bfs_slab_base_ + size_t(agent) * size_t(passable_count_);
+    s.queue = queue_slab_base_ + size_t(agent) * size_t(passable_count_);
+    std::fill(s.bfs, s.bfs + passable_count_, kUnseen16);
+  } else {
+    s.bfs_owned.assign(size_t(passable_count_), kUnseen16);
+    s.bfs = s.bfs_owned.data();
+    s.queue = nullptr;
+    s.frontier.clear();
+  }
   s.goal = s.target = goal;
   const int32_t i = passable_index_[size_t(goal)];
   if (i < 0) {  // a blocked goal reaches nothing
@@ -88,7 +108,10 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal) {
     return;
   }
   s.bfs[size_t(i)] = 0;
-  s.frontier.push_back(goal);
+  if (s.queue != nullptr)
+    s.queue[s.tail++] = i;
+  else
+    s.frontier.push_back(i);
 }
 
 int32_t DistanceOracle::bfs_known(const Search& s, int32_t cell) const {
@@ -99,43 +122,89 @@ int32_t DistanceOracle::bfs_known(const Search& s, int32_t cell) const {
   return s.exhausted ? kInf : -1;
 }
 
+namespace {
+
+// The BFS queue in the agent's slab slice: room for every passable cell.
+struct SlabQueue {
+  int32_t* q;
+  size_t& head;
+  size_t& tail;
+  bool empty() const { return head == tail; }
+  int32_t pop() { return q[head++]; }
+  void push(int32_t i) { q[tail++] = i; }
+  void compact() {}
+};
+
+// The BFS queue in the agent's own vector: expanded entries dropped from the front now and
+// then, so it holds about one layer.
+struct VectorQueue {
+  std::vector<int32_t>& q;
+  size_t& head;
+  bool empty() const { return head == q.size(); }
+  int32_t pop() { return q[head++]; }
+  void push(int32_t i) { q.push_back(i); }
+  void compact() {
+    if (head >= 4096 && head * 2 >= q.size()) {
+      q.erase(q.begin(), q.begin() + std::ptrdiff_t(head));
+      head = 0;
+    }
+  }
+};
+
+}  // namespace
+
+template <class Queue>
+void DistanceOracle::bfs_expand(Search& s, Queue& queue, size_t want) {
+  uint16_t* bfs = s.bfs;
+  const int32_t* offsets = passable_offsets_.data();
+  const int32_t* adjacency = passable_adjacency_.data();
+  int64_t expanded = 0;
+  while (!queue.empty() && bfs[want] == kUnseen16) {
+    const int32_t c = queue.pop();
+    const uint16_t next = uint16_t(bfs[size_t(c)] + 1);
+    if (next >= kUnseen16 - 1) {  // beyond 16 bits: the caller falls back to the reverse A*
+      s.no_bfs = true;
+      break;
+    }
+    ++expanded;
+    for (int32_t k = offsets[c]; k < offsets[c + 1]; ++k) {
+      const int32_t n = adjacency[k];
+      if (bfs[size_t(n)] != kUnseen16) continue;
+      bfs[size_t(n)] = next;
+      queue.push(n);
+    }
+    queue.compact();
+  }
+  s.expanded += expanded;
+}
+
 // Expands the BFS until `cell` is reached (a cell's distance is final when it is discovered).
-// Cells the BFS has expanded are dropped from the front of the frontier now and then, so it
-// holds about one layer. A distance that does not fit 16 bits sends the agent back to the
-// reverse A* for this goal.
+// A distance that does not fit 16 bits sends the agent back to the reverse A* for this goal.
 int32_t DistanceOracle::bfs_get(int agent, Search& s, int32_t cell) {
   if (const int32_t d = bfs_known(s, cell); d >= 0) return d;
   const size_t want = size_t(passable_index_[size_t(cell)]);
-  while (s.head < s.frontier.size()) {
-    const int32_t c = s.frontier[s.head++];
-    const uint16_t next = uint16_t(s.bfs[size_t(passable_index_[size_t(c)])] + 1);
-    if (next >= kUnseen16 - 1) {
-      const int64_t expanded = s.expanded;
-      s = Search{};
-      s.expanded = expanded;
-      s.no_bfs = true;
-      return get(agent, cell);
-    }
-    ++s.expanded;
-    for (int32_t n : grid_->neighbors(c)) {
-      uint16_t& dn = s.bfs[size_t(passable_index_[size_t(n)])];
-      if (dn != kUnseen16) continue;
-      dn = next;
-      s.frontier.push_back(n);
-    }
-    if (s.head >= 4096 && s.head * 2 >= s.frontier.size()) {
-      s.frontier.erase(s.frontier.begin(), s.frontier.begin() + std::ptrdiff_t(s.head));
-      s.head = 0;
-    }
-    if (s.bfs[want] != kUnseen16) return s.bfs[want];
+  if (s.queue != nullptr) {
+    SlabQueue q{s.queue, s.head, s.tail};
+    bfs_expand(s, q, want);
+  } else {
+    VectorQueue q{s.frontier, s.head};
+    bfs_expand(s, q, want);
   }
+  if (s.no_bfs) {
+    const int64_t expanded = s.expanded;
+    s = Search{};
+    s.expanded = expanded;
+    s.no_bfs = true;
+    return get(agent, cell);
+  }
+  if (s.bfs[want] != kUnseen16) return s.bfs[want];
   s.exhausted = true;
   return kInf;
 }
 
 int DistanceOracle::bfs_searches() const {
   return int(std::count_if(searches_.begin(), searches_.end(),
-                           [](const Search& s) { return !s.bfs.empty(); }));
+                           [](const Search& s) { return s.bfs != nullptr; }));
 }
 
 size_t DistanceOracle::cached_goals() const {

@@ -409,6 +409,7 @@ void FhhfPlanner::execute_first_step(bool fallback) {
 const Config& FhhfPlanner::finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms,
                                        Shortcut why) {
   const auto start = Clock::now();
+  fallback_cost_ms_ = -1;
   if (why == kDense) {
     ++totals_.dense_steps;
     if (!pibt_around_committed()) {  // a committed step left someone no cell: plain PIBT
@@ -428,7 +429,10 @@ const Config& FhhfPlanner::finish_step(Clock::time_point t0, std::array<double, 
     fallback_step();
   }
   // What a one-step PIBT costs here (slow moving average): the reserve late() keeps for it.
-  const double took = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  // A fallback's exact searches fill the time it is given, so it reports its fixed cost.
+  const double took = fallback_cost_ms_ >= 0 && why != kDense
+                          ? fallback_cost_ms_
+                          : std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   pibt_step_ms_ = pibt_step_ms_ < 0 ? took : 0.8 * pibt_step_ms_ + 0.2 * took;
   current_.swap(next_);
   ++t_;
@@ -535,32 +539,76 @@ void FhhfPlanner::fallback_step() {
   // limit is left, a distance the oracle does not know without searching is estimated by its
   // admissible heuristic instead (`fallback_estimates`): an unknown distance can cost a search
   // across the map (a new goal), and the step must end in time. Without a limit it never is.
-  // The agents first in priority order (kExactShare of them) always get exact distances, so
-  // every agent, its priority rising while it is away from its goal, gets them in turn and
-  // the run progresses even under a limit no step can meet.
+  // The agents first in priority order (kExactShare of them) get exact distances while
+  // kEstimateReserve is left too (their searches make later steps cheap; past it they cost
+  // the deadline: a 10,000-agent first step took 1.5 s with all of them exact), the first
+  // kAlwaysExact of them always, so every agent, its priority rising while it is away from its
+  // goal, gets them in turn and the run progresses even under a limit no step can meet.
+  //
+  // PIBT is sequential, but which distances it asks for is known before: every agent's at its
+  // neighbours and its own cell. Those are looked up in parallel over agents first (the
+  // oracle's hash probes and searches were most of a 10,000-agent fallback); what PIBT asks
+  // beyond them (the swap operation's corridor walk) is asked when needed. Exact distances are
+  // the same whoever asks first, so without a limit the step is the one it was.
   priorities_.sort(order_);
   std::fill(next_.begin(), next_.end(), kernels::PibtKernel::kUndecided);
   const Budget* budget = step_budget_;
   const bool timed = budget != nullptr && budget->has_step_time_limit();
-  const double reserve = timed ? kEstimateReserve * budget->step_time_limit_ms() : 0.0;
+  // Enough left for the PIBT step itself after the distances (its recent fixed cost).
+  const double reserve =
+      timed ? kEstimateReserve * budget->step_time_limit_ms() + std::max(0.0, pibt_step_ms_) : 0.0;
+  const auto started = Clock::now();
   if (timed) {
     exact_.assign(order_.size(), 0);
-    const size_t first = order_.size() / kExactShare + 1;
-    for (size_t k = 0; k < std::min(first, order_.size()); ++k) exact_[size_t(order_[k])] = 1;
+    const size_t first = std::min(order_.size(), order_.size() / kExactShare + 1);
+    for (size_t k = 0; k < first; ++k) exact_[size_t(order_[k])] = k < kAlwaysExact ? 2 : 1;
   }
-  bool hurry = false;
-  auto d = [&](int i, int32_t c) {
-    if (timed && !exact_[size_t(i)]) {
+  std::atomic<bool> hurry{false};
+  std::atomic<int64_t> estimates{0};
+  auto dist = [&](int i, int32_t c) {
+    if (timed && exact_[size_t(i)] != 2) {
       if (const int32_t k = dist_->peek(i, c); k >= 0) return k;
-      if (hurry || budget->remaining_ms() < reserve) {
-        hurry = true;
-        ++totals_.fallback_estimates;
-        return dist_->estimate(i, c);
+      if (hurry.load(std::memory_order_relaxed) || budget->remaining_ms() < reserve) {
+        hurry.store(true, std::memory_order_relaxed);
+        estimates.fetch_add(1, std::memory_order_relaxed);
+        return dist_->lower_bound(i, c);
       }
     }
     return dist_->get(i, c);
   };
+  const int n = int(current_.size());
+  fan_dist_.resize(size_t(n) * kFanout);
+  mapfbench::parallel_for(tbb::blocked_range<int>(0, n, 256),
+                          [&](const tbb::blocked_range<int>& r) {
+                            for (int a = r.begin(); a < r.end(); ++a) {
+                              const int32_t here = current_[size_t(a)];
+                              int32_t* out = &fan_dist_[size_t(a) * kFanout];
+                              size_t k = 0;
+                              for (int32_t c : grid_->neighbors(here)) out[k++] = dist(a, c);
+                              out[kFanout - 1] = dist(a, here);
+                            }
+                          });
+  auto d = [&](int i, int32_t c) {
+    const int32_t here = current_[size_t(i)];
+    const int32_t* in = &fan_dist_[size_t(i) * kFanout];
+    if (c == here) return in[kFanout - 1];
+    size_t k = 0;
+    for (int32_t u : grid_->neighbors(here)) {
+      if (u == c) return in[k];
+      ++k;
+    }
+    return dist(i, c);
+  };
+  const auto looked_up = Clock::now();
   kernel_->step(current_, next_, order_, d, seed_, t_);
+  // Fixed cost: the PIBT step, and the look-ups unless they hurried (then they filled the time
+  // they had; estimating costs about what the PIBT step does).
+  const auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  const double kernel_ms = ms(looked_up, Clock::now());
+  fallback_cost_ms_ = hurry.load() ? 2 * kernel_ms : kernel_ms + ms(started, looked_up);
+  totals_.fallback_estimates += estimates.load();
 }
 
 Json FhhfPlanner::stats() const {

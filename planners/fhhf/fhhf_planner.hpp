@@ -114,8 +114,16 @@ class FhhfPlanner final : public OnlinePlanner {
   // Share of the step time limit below which the fallback estimates unknown distances.
   static constexpr double kEstimateReserve = 0.1;
   static constexpr size_t kExactShare = 16;  // 1 / share of the agents with exact distances
-  std::vector<uint8_t> exact_;               // fallback_step: this agent's distances exact
+  // Agents first in priority order that get exact distances even past the step's deadline
+  // (the rest of the exact share only before it).
+  static constexpr size_t kAlwaysExact = 8;
+  std::vector<uint8_t> exact_;  // fallback_step: 2 always exact, 1 exact before the deadline
+  // fallback_step: each agent's distances at its neighbours and its cell (kFanout slots, in
+  // the grid's neighbour order, its own cell last), looked up in parallel before the PIBT step.
+  static constexpr size_t kFanout = 5;
+  std::vector<int32_t> fan_dist_;
   double pibt_step_ms_ = -1;  // recent cost of one PIBT step over everyone (only read by late())
+  double fallback_cost_ms_ = -1;  // the last fallback_step's fixed cost (see there)
   std::optional<DistanceOracle> dist_;
   std::optional<kernels::PibtKernel> kernel_;  // the fallback's
   std::optional<TransitionChecker> checker_;
