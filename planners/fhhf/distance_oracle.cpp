@@ -139,10 +139,15 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     x_[size_t(c)] = grid.x(c);
     y_[size_t(c)] = grid.y(c);
   }
-  build_landmarks(landmarks);
   // The BFS mode's index of the passable cells, where every agent's table would fit.
   int32_t passable = 0;
   for (int32_t c = 0; c < grid.size(); ++c) passable += grid.passable(c) ? 1 : 0;
+  const bool bfs_only = passable <= bfs_first_cells &&
+                        size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes;
+  // Where every search is a BFS the heuristic only serves the fallback's estimates under a
+  // step time limit: Manhattan does, and the landmarks' BFS (a tenth of the first step on the
+  // smallest maps) is skipped.
+  if (!bfs_only) build_landmarks(landmarks);
   if (size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes) {
     passable_index_.assign(size_t(grid.size()), -1);
     for (int32_t c = 0; c < grid.size(); ++c)
