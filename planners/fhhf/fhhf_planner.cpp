@@ -430,7 +430,7 @@ const Config& FhhfPlanner::finish_step(Clock::time_point t0, std::array<double, 
   }
   // What a one-step PIBT costs here (slow moving average): the reserve late() keeps for it.
   // A fallback's exact searches fill the time it is given, so it reports its fixed cost.
-  const double took = fallback_cost_ms_ >= 0 && why != kDense
+  const double took = fallback_cost_ms_ >= 0
                           ? fallback_cost_ms_
                           : std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   pibt_step_ms_ = pibt_step_ms_ < 0 ? took : 0.8 * pibt_step_ms_ + 0.2 * took;
@@ -468,8 +468,7 @@ bool FhhfPlanner::pibt_around_committed() {
   }
   if (!kernel_->constraints_consistent(current_, next_)) return false;
   priorities_.sort(order_);
-  auto d = [&](int i, int32_t c) { return dist_->get(i, c); };
-  if (!kernel_->step(current_, next_, order_, d, seed_, t_)) return false;
+  if (!pibt_step()) return false;
   return !checker_->check(current_, next_, t_).has_value();
 }
 
@@ -484,6 +483,12 @@ void FhhfPlanner::record_stage_times(const std::array<double, kNumStages>& ms) {
 
 bool FhhfPlanner::resolve_failed_group(const StageContext& ctx, std::vector<int>& group) {
   for (int round = 0;; ++round) {
+    // Each round replans a larger group: under a step time limit one that would not fit any
+    // more ends the step (the fallback's).
+    if (round > 0 && ctx.budget != nullptr && late(*ctx.budget)) {
+      cut_ = true;
+      return false;
+    }
     if (!congestion_->enlarge(ctx, round, group, committed_, paths_)) return false;
     ++totals_.congestion_rounds;
     bool released = false;
@@ -552,6 +557,13 @@ void FhhfPlanner::fallback_step() {
   // the same whoever asks first, so without a limit the step is the one it was.
   priorities_.sort(order_);
   std::fill(next_.begin(), next_.end(), kernels::PibtKernel::kUndecided);
+  pibt_step();
+}
+
+// One PIBT step (with swap) over the agents whose next_ is undecided, in order_, the decided
+// ones fixed: the fallback's, and the percolated step's. Its distance look-ups are the ones
+// fallback_step describes, under a step time limit too.
+bool FhhfPlanner::pibt_step() {
   const Budget* budget = step_budget_;
   const bool timed = budget != nullptr && budget->has_step_time_limit();
   // Enough left for the PIBT step itself after the distances (its recent fixed cost).
@@ -581,6 +593,7 @@ void FhhfPlanner::fallback_step() {
   mapfbench::parallel_for(tbb::blocked_range<int>(0, n, 256),
                           [&](const tbb::blocked_range<int>& r) {
                             for (int a = r.begin(); a < r.end(); ++a) {
+                              if (next_[size_t(a)] != kernels::PibtKernel::kUndecided) continue;
                               const int32_t here = current_[size_t(a)];
                               int32_t* out = &fan_dist_[size_t(a) * kFanout];
                               size_t k = 0;
@@ -600,7 +613,7 @@ void FhhfPlanner::fallback_step() {
     return dist(i, c);
   };
   const auto looked_up = Clock::now();
-  kernel_->step(current_, next_, order_, d, seed_, t_);
+  const bool ok = kernel_->step(current_, next_, order_, d, seed_, t_);
   // Fixed cost: the PIBT step, and the look-ups unless they hurried (then they filled the time
   // they had; estimating costs about what the PIBT step does).
   const auto ms = [](Clock::time_point a, Clock::time_point b) {
@@ -609,6 +622,7 @@ void FhhfPlanner::fallback_step() {
   const double kernel_ms = ms(looked_up, Clock::now());
   fallback_cost_ms_ = hurry.load() ? 2 * kernel_ms : kernel_ms + ms(started, looked_up);
   totals_.fallback_estimates += estimates.load();
+  return ok;
 }
 
 Json FhhfPlanner::stats() const {

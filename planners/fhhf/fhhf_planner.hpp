@@ -75,6 +75,7 @@ class FhhfPlanner final : public OnlinePlanner {
   bool solve_group(const StageContext& ctx, std::span<const int> group, bool require_progress);
   bool resolve_failed_group(const StageContext& ctx, std::vector<int>& group);
   void fallback_step();
+  bool pibt_step();
   bool merge_first_step();
 
   // Parameters and components.
