@@ -166,6 +166,14 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
       const size_t per_agent = size_t(passable_count_);
       bfs_slab_base_ = huge_array(bfs_slab_, per_agent * goals.size());
       queue_slab_base_ = huge_array(queue_slab_, per_agent * goals.size());
+      bit_words_ = (grid.width() + 63) / 64;
+      const size_t words = size_t(grid.height()) * size_t(bit_words_);
+      passable_bits_.assign(words, 0);
+      for (int32_t c = 0; c < grid.size(); ++c)
+        if (grid.passable(c))
+          passable_bits_[size_t(grid.y(c)) * size_t(bit_words_) + size_t(grid.x(c) / 64)] |=
+              uint64_t(1) << (grid.x(c) % 64);
+      bits_slab_base_ = huge_array(bits_slab_, 3 * words * goals.size());
     }
   }
 }

@@ -121,6 +121,15 @@ class DistanceOracle final : public Distances {
     std::vector<int32_t> frontier;
     size_t head = 0;
     size_t tail = 0;  // slab queue only
+    // Bit-parallel mode (small maps, in the slabs): the visited cells and two frontier buffers
+    // as row bitsets (see bit_layer), the current one `bit_cur`, its rows [bit_lo, bit_hi]
+    // (empty when bit_lo > bit_hi), the rows buffer b may hold [bit_rows[b][0], [b][1]], and the
+    // distance of the current frontier. Null `bits`: the queue above.
+    uint64_t* bits = nullptr;
+    int32_t bit_lo = 0, bit_hi = -1;
+    int32_t bit_rows[2][2] = {{0, -1}, {0, -1}};
+    uint8_t bit_cur = 0;
+    uint16_t bit_dist = 0;
     Slot* table = nullptr;
     std::vector<Slot> owned;
     uint32_t mask = 0;
@@ -154,6 +163,8 @@ class DistanceOracle final : public Distances {
   // Expands the BFS until passable index `want` has a distance (or the frontier is empty).
   template <class Queue>
   void bfs_expand(Search& s, Queue& queue, size_t want);
+  // Bit-parallel BFS: expands the frontier by one layer at once, 64 cells per word.
+  void bit_layer(Search& s);
   // Moves a search out of the shared slabs into vectors of its own (before the goal cache
   // keeps it: the agent's slab slices go to its next search).
   void own_bfs(Search& s) const;
@@ -214,6 +225,12 @@ class DistanceOracle final : public Distances {
   std::unique_ptr<int32_t[]> queue_slab_;
   uint16_t* bfs_slab_base_ = nullptr;
   int32_t* queue_slab_base_ = nullptr;
+  // Bit-parallel BFS (bfs_first_ maps): the passable cells as row bitsets, words per row, and
+  // the agents' bitsets (visited + two frontiers, 3 * rows * words each).
+  std::vector<uint64_t> passable_bits_;
+  int32_t bit_words_ = 0;
+  std::unique_ptr<uint64_t[]> bits_slab_;
+  uint64_t* bits_slab_base_ = nullptr;
   int32_t passable_count_ = 0;
   bool bfs_allowed_ = false;
   bool bfs_first_ = false;  // every search a BFS (small maps, see kBfsFirstCells)

@@ -3,6 +3,7 @@
 // need next nor repeats one that was already done. Kept apart from the search itself: a goal
 // change only moves a search between an agent and the cache.
 #include <algorithm>
+#include <bit>
 #include <list>
 #include <unordered_map>
 
@@ -78,9 +79,76 @@ void DistanceOracle::own_bfs(Search& s) const {
   if (s.bfs == nullptr || s.queue == nullptr) return;
   s.bfs_owned.assign(s.bfs, s.bfs + passable_count_);
   s.bfs = s.bfs_owned.data();
-  s.frontier.assign(s.queue + s.head, s.queue + s.tail);
+  if (s.bits != nullptr) {
+    // The current frontier (discovered, not expanded) is what the queue holds.
+    s.frontier.clear();
+    const uint64_t* front = s.bits + size_t(1 + s.bit_cur) * passable_bits_.size();
+    for (int32_t r = s.bit_lo; r <= s.bit_hi; ++r)
+      for (int32_t w = 0; w < bit_words_; ++w)
+        for (uint64_t m = front[size_t(r) * size_t(bit_words_) + size_t(w)]; m != 0; m &= m - 1) {
+          const int32_t cell = grid_->id(w * 64 + std::countr_zero(m), r);
+          s.frontier.push_back(passable_index_[size_t(cell)]);
+        }
+    s.bits = nullptr;
+  } else {
+    s.frontier.assign(s.queue + s.head, s.queue + s.tail);
+  }
   s.queue = nullptr;
   s.head = s.tail = 0;
+}
+
+// One BFS layer over row bitsets: the next frontier is every passable, unvisited cell beside
+// the current one (left/right by shifts carried across words, up/down by the rows around).
+// Each new cell gets its distance in the 16-bit table, so queries read it as before.
+void DistanceOracle::bit_layer(Search& s) {
+  const size_t words = passable_bits_.size();
+  const size_t wpr = size_t(bit_words_);
+  const int32_t rows = grid_->height();
+  uint64_t* visited = s.bits;
+  const uint64_t* front = s.bits + size_t(1 + s.bit_cur) * words;
+  const int next_buffer = s.bit_cur ^ 1;
+  uint64_t* next = s.bits + size_t(1 + next_buffer) * words;
+  int32_t(&old_rows)[2] = s.bit_rows[next_buffer];
+  for (int32_t r = old_rows[0]; r <= old_rows[1]; ++r)
+    std::fill(next + size_t(r) * wpr, next + size_t(r + 1) * wpr, 0);
+  const int32_t lo = std::max(0, s.bit_lo - 1), hi = std::min(rows - 1, s.bit_hi + 1);
+  const uint16_t d = uint16_t(s.bit_dist + 1);
+  int32_t new_lo = rows, new_hi = -1;
+  int64_t found = 0;
+  for (int32_t r = lo; r <= hi; ++r) {
+    const uint64_t* f = front + size_t(r) * wpr;
+    const uint64_t* up = r > 0 ? f - wpr : nullptr;
+    const uint64_t* down = r + 1 < rows ? f + wpr : nullptr;
+    bool any = false;
+    for (size_t w = 0; w < wpr; ++w) {
+      uint64_t reach = (f[w] << 1) | (f[w] >> 1);
+      if (w > 0) reach |= f[w - 1] >> 63;
+      if (w + 1 < wpr) reach |= f[w + 1] << 63;
+      if (up != nullptr) reach |= up[w];
+      if (down != nullptr) reach |= down[w];
+      const size_t k = size_t(r) * wpr + w;
+      const uint64_t fresh = reach & passable_bits_[k] & ~visited[k];
+      if (fresh == 0) continue;
+      any = true;
+      next[k] = fresh;
+      visited[k] |= fresh;
+      found += std::popcount(fresh);
+      const int32_t base = r * grid_->width() + int32_t(w) * 64;
+      for (uint64_t m = fresh; m != 0; m &= m - 1)
+        s.bfs[size_t(passable_index_[size_t(base + std::countr_zero(m))])] = d;
+    }
+    if (any) {
+      new_lo = std::min(new_lo, r);
+      new_hi = r;
+    }
+  }
+  old_rows[0] = new_lo;
+  old_rows[1] = new_hi;
+  s.expanded += found;
+  s.bit_cur = uint8_t(next_buffer);
+  s.bit_lo = new_lo;
+  s.bit_hi = new_hi;
+  s.bit_dist = d;
 }
 
 void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
@@ -95,10 +163,20 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
     s.bfs = bfs_slab_base_ + size_t(agent) * size_t(passable_count_);
     s.queue = queue_slab_base_ + size_t(agent) * size_t(passable_count_);
     std::fill(s.bfs, s.bfs + passable_count_, kUnseen16);
+    const size_t words = passable_bits_.size();
+    s.bits = bits_slab_base_ + size_t(agent) * 3 * words;
+    std::fill(s.bits, s.bits + 3 * words, 0);
+    s.bit_cur = 0;
+    s.bit_dist = 0;
+    s.bit_rows[0][0] = s.bit_rows[1][0] = 0;
+    s.bit_rows[0][1] = s.bit_rows[1][1] = -1;
+    s.bit_lo = 0;
+    s.bit_hi = -1;
   } else {
     s.bfs_owned.assign(size_t(passable_count_), kUnseen16);
     s.bfs = s.bfs_owned.data();
     s.queue = nullptr;
+    s.bits = nullptr;
     s.frontier.clear();
   }
   s.goal = s.target = goal;
@@ -108,7 +186,14 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
     return;
   }
   s.bfs[size_t(i)] = 0;
-  if (s.queue != nullptr)
+  if (s.bits != nullptr) {
+    const size_t k = size_t(grid_->y(goal)) * size_t(bit_words_) + size_t(grid_->x(goal) / 64);
+    const uint64_t bit = uint64_t(1) << (grid_->x(goal) % 64);
+    s.bits[k] |= bit;                          // visited
+    s.bits[passable_bits_.size() + k] |= bit;  // frontier buffer 0
+    s.bit_lo = s.bit_hi = grid_->y(goal);
+    s.bit_rows[0][0] = s.bit_rows[0][1] = grid_->y(goal);
+  } else if (s.queue != nullptr)
     s.queue[s.tail++] = i;
   else
     s.frontier.push_back(i);
@@ -183,7 +268,9 @@ void DistanceOracle::bfs_expand(Search& s, Queue& queue, size_t want) {
 int32_t DistanceOracle::bfs_get(int agent, Search& s, int32_t cell) {
   if (const int32_t d = bfs_known(s, cell); d >= 0) return d;
   const size_t want = size_t(passable_index_[size_t(cell)]);
-  if (s.queue != nullptr) {
+  if (s.bits != nullptr) {
+    while (s.bfs[want] == kUnseen16 && s.bit_lo <= s.bit_hi) bit_layer(s);
+  } else if (s.queue != nullptr) {
     SlabQueue q{s.queue, s.head, s.tail};
     bfs_expand(s, q, want);
   } else {
