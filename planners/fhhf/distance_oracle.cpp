@@ -163,9 +163,7 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
       passable_offsets_.push_back(int32_t(passable_adjacency_.size()));
     }
     if (bfs_first_) {
-      const size_t per_agent = size_t(passable_count_);
-      bfs_slab_base_ = huge_array(bfs_slab_, per_agent * goals.size());
-      queue_slab_base_ = huge_array(queue_slab_, per_agent * goals.size());
+      bfs_slab_base_ = huge_array(bfs_slab_, size_t(grid.size()) * goals.size());
       bit_words_ = (grid.width() + 63) / 64;
       const size_t words = size_t(grid.height()) * size_t(bit_words_);
       passable_bits_.assign(words, 0);

@@ -111,20 +111,17 @@ class DistanceOracle final : public Distances {
   // table's g for its cell differs. The first table of every agent is a slice of one shared
   // slab (see slab_), later ones are the agent's own vector.
   struct Search {
-    // Lazy BFS mode: distance per passable cell (kUnseen16 = not yet) and the passable indices
-    // of the frontier still to expand from `head` on; null `bfs`: reverse A* mode. Either the
-    // agent's slices of the shared BFS slabs (`queue`: room for every passable cell, so it
-    // never moves) or its own vectors (`frontier`, compacted now and then).
+    // Lazy BFS mode; null `bfs`: reverse A* mode. Either bit-parallel in the agent's slices of
+    // the shared slabs (small maps, `bits` set): distance per cell of the grid (kUnseen16 = not
+    // yet), the visited cells and two frontier buffers as row bitsets (see bit_layer), the
+    // current one `bit_cur`, its rows [bit_lo, bit_hi] (empty when bit_lo > bit_hi), the rows
+    // buffer b may hold non-zero [bit_rows[b][0], bit_rows[b][1]], and the distance of the
+    // current frontier. Or in vectors of its own: distance per passable cell and the passable
+    // indices of the frontier still to expand from `head` on (compacted now and then).
     uint16_t* bfs = nullptr;
     std::vector<uint16_t> bfs_owned;
-    int32_t* queue = nullptr;
     std::vector<int32_t> frontier;
     size_t head = 0;
-    size_t tail = 0;  // slab queue only
-    // Bit-parallel mode (small maps, in the slabs): the visited cells and two frontier buffers
-    // as row bitsets (see bit_layer), the current one `bit_cur`, its rows [bit_lo, bit_hi]
-    // (empty when bit_lo > bit_hi), the rows buffer b may hold [bit_rows[b][0], [b][1]], and the
-    // distance of the current frontier. Null `bits`: the queue above.
     uint64_t* bits = nullptr;
     int32_t bit_lo = 0, bit_hi = -1;
     int32_t bit_rows[2][2] = {{0, -1}, {0, -1}};
@@ -160,9 +157,9 @@ class DistanceOracle final : public Distances {
   void init_bfs(Search& s, int32_t goal, int agent = -1);
   int32_t bfs_get(int agent, Search& s, int32_t cell);
   int32_t bfs_known(const Search& s, int32_t cell) const;
-  // Expands the BFS until passable index `want` has a distance (or the frontier is empty).
-  template <class Queue>
-  void bfs_expand(Search& s, Queue& queue, size_t want);
+  // Expands a BFS of its own until passable index `want` has a distance (or the frontier is
+  // empty).
+  void bfs_expand(Search& s, size_t want);
   // Bit-parallel BFS: expands the frontier by one layer at once, 64 cells per word.
   void bit_layer(Search& s);
   // Moves a search out of the shared slabs into vectors of its own (before the goal cache
@@ -218,13 +215,11 @@ class DistanceOracle final : public Distances {
   std::vector<int32_t> passable_index_;  // cell -> index among passable cells, -1 blocked (BFS)
   // Neighbours in passable-index space (CSR), so the BFS never maps cells back and forth.
   std::vector<int32_t> passable_offsets_, passable_adjacency_;
-  // Small maps (bfs_first_): every agent's BFS table and queue, one slice per agent, allocated
-  // once untouched and advised onto huge pages (a fresh vector per agent was hundreds of page
-  // faults in the first step, contended between the threads).
+  // Small maps (bfs_first_): every agent's BFS table (per cell of the grid), one slice per agent,
+  // allocated once untouched and advised onto huge pages (a fresh vector per agent was hundreds of
+  // page faults in the first step, contended between the threads).
   std::unique_ptr<uint16_t[]> bfs_slab_;
-  std::unique_ptr<int32_t[]> queue_slab_;
   uint16_t* bfs_slab_base_ = nullptr;
-  int32_t* queue_slab_base_ = nullptr;
   // Bit-parallel BFS (bfs_first_ maps): the passable cells as row bitsets, words per row, and
   // the agents' bitsets (visited + two frontiers, 3 * rows * words each).
   std::vector<uint64_t> passable_bits_;

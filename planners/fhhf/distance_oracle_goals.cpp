@@ -76,25 +76,23 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
 }
 
 void DistanceOracle::own_bfs(Search& s) const {
-  if (s.bfs == nullptr || s.queue == nullptr) return;
-  s.bfs_owned.assign(s.bfs, s.bfs + passable_count_);
+  if (s.bits == nullptr) return;
+  // Distances per passable cell, and the current frontier (discovered, not expanded) is what
+  // the queue holds.
+  s.bfs_owned.assign(size_t(passable_count_), kUnseen16);
+  for (int32_t c = 0; c < grid_->size(); ++c)
+    if (const int32_t i = passable_index_[size_t(c)]; i >= 0) s.bfs_owned[size_t(i)] = s.bfs[c];
   s.bfs = s.bfs_owned.data();
-  if (s.bits != nullptr) {
-    // The current frontier (discovered, not expanded) is what the queue holds.
-    s.frontier.clear();
-    const uint64_t* front = s.bits + size_t(1 + s.bit_cur) * passable_bits_.size();
-    for (int32_t r = s.bit_lo; r <= s.bit_hi; ++r)
-      for (int32_t w = 0; w < bit_words_; ++w)
-        for (uint64_t m = front[size_t(r) * size_t(bit_words_) + size_t(w)]; m != 0; m &= m - 1) {
-          const int32_t cell = grid_->id(w * 64 + std::countr_zero(m), r);
-          s.frontier.push_back(passable_index_[size_t(cell)]);
-        }
-    s.bits = nullptr;
-  } else {
-    s.frontier.assign(s.queue + s.head, s.queue + s.tail);
-  }
-  s.queue = nullptr;
-  s.head = s.tail = 0;
+  s.frontier.clear();
+  s.head = 0;
+  const uint64_t* front = s.bits + size_t(1 + s.bit_cur) * passable_bits_.size();
+  for (int32_t r = s.bit_lo; r <= s.bit_hi; ++r)
+    for (int32_t w = 0; w < bit_words_; ++w)
+      for (uint64_t m = front[size_t(r) * size_t(bit_words_) + size_t(w)]; m != 0; m &= m - 1) {
+        const int32_t cell = grid_->id(w * 64 + std::countr_zero(m), r);
+        s.frontier.push_back(passable_index_[size_t(cell)]);
+      }
+  s.bits = nullptr;
 }
 
 // One BFS layer over row bitsets: the next frontier is every passable, unvisited cell beside
@@ -132,10 +130,11 @@ void DistanceOracle::bit_layer(Search& s) {
       any = true;
       next[k] = fresh;
       visited[k] |= fresh;
-      found += std::popcount(fresh);
-      const int32_t base = r * grid_->width() + int32_t(w) * 64;
-      for (uint64_t m = fresh; m != 0; m &= m - 1)
-        s.bfs[size_t(passable_index_[size_t(base + std::countr_zero(m))])] = d;
+      uint16_t* row = s.bfs + size_t(r * grid_->width()) + w * 64;
+      for (uint64_t m = fresh; m != 0; m &= m - 1) {
+        row[std::countr_zero(m)] = d;
+        ++found;
+      }
     }
     if (any) {
       new_lo = std::min(new_lo, r);
@@ -156,13 +155,15 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
   s.owned = {};
   s.open = {};
   s.exhausted = false;
-  s.head = s.tail = 0;
+  s.head = 0;
+  s.frontier.clear();
+  s.goal = s.target = goal;
+  const int32_t i = passable_index_[size_t(goal)];
   if (agent >= 0) {
     s.bfs_owned = {};
     s.frontier = {};
-    s.bfs = bfs_slab_base_ + size_t(agent) * size_t(passable_count_);
-    s.queue = queue_slab_base_ + size_t(agent) * size_t(passable_count_);
-    std::fill(s.bfs, s.bfs + passable_count_, kUnseen16);
+    s.bfs = bfs_slab_base_ + size_t(agent) * size_t(grid_->size());
+    std::fill(s.bfs, s.bfs + grid_->size(), kUnseen16);
     const size_t words = passable_bits_.size();
     s.bits = bits_slab_base_ + size_t(agent) * 3 * words;
     std::fill(s.bits, s.bits + 3 * words, 0);
@@ -172,80 +173,48 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
     s.bit_rows[0][1] = s.bit_rows[1][1] = -1;
     s.bit_lo = 0;
     s.bit_hi = -1;
-  } else {
-    s.bfs_owned.assign(size_t(passable_count_), kUnseen16);
-    s.bfs = s.bfs_owned.data();
-    s.queue = nullptr;
-    s.bits = nullptr;
-    s.frontier.clear();
+    if (i < 0) {  // a blocked goal reaches nothing
+      s.exhausted = true;
+      return;
+    }
+    s.bfs[size_t(goal)] = 0;
+    const size_t k = size_t(grid_->y(goal)) * size_t(bit_words_) + size_t(grid_->x(goal) / 64);
+    const uint64_t bit = uint64_t(1) << (grid_->x(goal) % 64);
+    s.bits[k] |= bit;          // visited
+    s.bits[words + k] |= bit;  // frontier buffer 0
+    s.bit_lo = s.bit_hi = grid_->y(goal);
+    s.bit_rows[0][0] = s.bit_rows[0][1] = grid_->y(goal);
+    return;
   }
-  s.goal = s.target = goal;
-  const int32_t i = passable_index_[size_t(goal)];
-  if (i < 0) {  // a blocked goal reaches nothing
+  s.bfs_owned.assign(size_t(passable_count_), kUnseen16);
+  s.bfs = s.bfs_owned.data();
+  s.bits = nullptr;
+  if (i < 0) {
     s.exhausted = true;
     return;
   }
   s.bfs[size_t(i)] = 0;
-  if (s.bits != nullptr) {
-    const size_t k = size_t(grid_->y(goal)) * size_t(bit_words_) + size_t(grid_->x(goal) / 64);
-    const uint64_t bit = uint64_t(1) << (grid_->x(goal) % 64);
-    s.bits[k] |= bit;                          // visited
-    s.bits[passable_bits_.size() + k] |= bit;  // frontier buffer 0
-    s.bit_lo = s.bit_hi = grid_->y(goal);
-    s.bit_rows[0][0] = s.bit_rows[0][1] = grid_->y(goal);
-  } else if (s.queue != nullptr)
-    s.queue[s.tail++] = i;
-  else
-    s.frontier.push_back(i);
+  s.frontier.push_back(i);
 }
 
 int32_t DistanceOracle::bfs_known(const Search& s, int32_t cell) const {
   const int32_t i = passable_index_[size_t(cell)];
   if (i < 0) return kInf;
-  const uint16_t d = s.bfs[size_t(i)];
+  const uint16_t d = s.bfs[s.bits != nullptr ? size_t(cell) : size_t(i)];
   if (d != kUnseen16) return d;
   return s.exhausted ? kInf : -1;
 }
 
-namespace {
-
-// The BFS queue in the agent's slab slice: room for every passable cell.
-struct SlabQueue {
-  int32_t* q;
-  size_t& head;
-  size_t& tail;
-  bool empty() const { return head == tail; }
-  int32_t pop() { return q[head++]; }
-  void push(int32_t i) { q[tail++] = i; }
-  void compact() {}
-};
-
-// The BFS queue in the agent's own vector: expanded entries dropped from the front now and
-// then, so it holds about one layer.
-struct VectorQueue {
-  std::vector<int32_t>& q;
-  size_t& head;
-  bool empty() const { return head == q.size(); }
-  int32_t pop() { return q[head++]; }
-  void push(int32_t i) { q.push_back(i); }
-  void compact() {
-    if (head >= 4096 && head * 2 >= q.size()) {
-      q.erase(q.begin(), q.begin() + std::ptrdiff_t(head));
-      head = 0;
-    }
-  }
-};
-
-}  // namespace
-
-template <class Queue>
-void DistanceOracle::bfs_expand(Search& s, Queue& queue, size_t want) {
+// Expanded entries are dropped from the front of the queue now and then, so it holds about one
+// layer.
+void DistanceOracle::bfs_expand(Search& s, size_t want) {
   uint16_t* bfs = s.bfs;
+  std::vector<int32_t>& q = s.frontier;
   const int32_t* offsets = passable_offsets_.data();
   const int32_t* adjacency = passable_adjacency_.data();
   int64_t expanded = 0;
-  while (!queue.empty() && bfs[want] == kUnseen16) {
-    const int32_t c = queue.pop();
+  while (s.head < q.size() && bfs[want] == kUnseen16) {
+    const int32_t c = q[s.head++];
     const uint16_t next = uint16_t(bfs[size_t(c)] + 1);
     if (next >= kUnseen16 - 1) {  // beyond 16 bits: the caller falls back to the reverse A*
       s.no_bfs = true;
@@ -256,9 +225,12 @@ void DistanceOracle::bfs_expand(Search& s, Queue& queue, size_t want) {
       const int32_t n = adjacency[k];
       if (bfs[size_t(n)] != kUnseen16) continue;
       bfs[size_t(n)] = next;
-      queue.push(n);
+      q.push_back(n);
     }
-    queue.compact();
+    if (s.head >= 4096 && s.head * 2 >= q.size()) {
+      q.erase(q.begin(), q.begin() + std::ptrdiff_t(s.head));
+      s.head = 0;
+    }
   }
   s.expanded += expanded;
 }
@@ -267,16 +239,14 @@ void DistanceOracle::bfs_expand(Search& s, Queue& queue, size_t want) {
 // A distance that does not fit 16 bits sends the agent back to the reverse A* for this goal.
 int32_t DistanceOracle::bfs_get(int agent, Search& s, int32_t cell) {
   if (const int32_t d = bfs_known(s, cell); d >= 0) return d;
-  const size_t want = size_t(passable_index_[size_t(cell)]);
   if (s.bits != nullptr) {
-    while (s.bfs[want] == kUnseen16 && s.bit_lo <= s.bit_hi) bit_layer(s);
-  } else if (s.queue != nullptr) {
-    SlabQueue q{s.queue, s.head, s.tail};
-    bfs_expand(s, q, want);
-  } else {
-    VectorQueue q{s.frontier, s.head};
-    bfs_expand(s, q, want);
+    while (s.bfs[size_t(cell)] == kUnseen16 && s.bit_lo <= s.bit_hi) bit_layer(s);
+    if (s.bfs[size_t(cell)] != kUnseen16) return s.bfs[size_t(cell)];
+    s.exhausted = true;
+    return kInf;
   }
+  const size_t want = size_t(passable_index_[size_t(cell)]);
+  bfs_expand(s, want);
   if (s.no_bfs) {
     const int64_t expanded = s.expanded;
     s = Search{};
