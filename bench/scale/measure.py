@@ -198,8 +198,12 @@ def tables(args):
     head = ["map", "N"]
     for lb in labels:
         head += [f"{lb} ok", f"{lb} TNBE ms"]
+    # Under a step time limit, how far and how often the steps went past it.
+    limited = any(r.get("step_time_limit_ms") for r in recs)
     for lb in online:
         head += [f"{lb} step p99 ms", f"{lb} SOC/LB"]
+        if limited:
+            head += [f"{lb} step max ms", f"{lb} overruns / steps"]
         if ref:
             head += [f"{lb}/{ref} TNBE (median of ratios)", "max ratio"]
     lines.append("| " + " | ".join(head) + " |")
@@ -215,6 +219,10 @@ def tables(args):
             row += [fmt(med(p99(r) for r in rs if r.get("success")), 2)]
             socs = [r["soc"] / r["soc_lb"] for r in rs if r.get("success") and r.get("soc_lb")]
             row += [fmt(med(socs), 3)]
+            if limited:
+                ok_rs = [r for r in rs if r.get("success")]
+                row += [fmt(med(r.get("step_ms_max") for r in ok_rs), 1),
+                        " ".join(f"{r.get('step_overruns')}/{r.get('steps')}" for r in ok_rs)]
             if ref:
                 # Pair by scenario and repeat; an unsolved reference counts as its time limit.
                 ratios = []

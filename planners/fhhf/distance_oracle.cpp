@@ -162,7 +162,15 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
       for (int32_t n : grid.neighbors(c)) passable_adjacency_.push_back(passable_index_[size_t(n)]);
       passable_offsets_.push_back(int32_t(passable_adjacency_.size()));
     }
-    if (bfs_first_) {
+    // The bit-parallel BFS costs a pass over the rows of its frontier's span per layer, the
+    // queue a visit per cell: where layers x rows x words (about (width + height) x height x
+    // words) exceed 4 x the passable cells, e.g. sparse 150 x 250 mansions with distances of
+    // hundreds, the queue is cheaper (measured: ht_mansion_n's first step doubled).
+    const int64_t words_per_row = (grid.width() + 63) / 64;
+    bit_bfs_ =
+        bfs_first_ && int64_t(grid.width() + grid.height()) * grid.height() * words_per_row <=
+                          4 * int64_t(passable);
+    if (bit_bfs_) {
       bfs_slab_base_ = huge_array(bfs_slab_, size_t(grid.size()) * goals.size());
       bit_words_ = (grid.width() + 63) / 64;
       const size_t words = size_t(grid.height()) * size_t(bit_words_);
@@ -427,7 +435,7 @@ int32_t DistanceOracle::get(int agent, int32_t cell) {
   if (s.bfs != nullptr) return bfs_get(agent, s, cell);
   if (s.table == nullptr) {
     if (bfs_first_ && !s.no_bfs) {
-      init_bfs(s, goals_[size_t(agent)], agent);
+      init_bfs(s, goals_[size_t(agent)], bit_bfs_ ? agent : -1);
       return bfs_get(agent, s, cell);
     }
     init(agent, s, goals_[size_t(agent)]);

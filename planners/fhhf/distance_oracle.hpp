@@ -28,7 +28,9 @@
 // so is every search for a new goal (lifelong set_goal). The BFS settles a disk around the goal
 // at a few nanoseconds a cell, after which every query inside it is one array read, never a
 // local search or a re-aiming. Only where the tables of all agents fit (kBfsMaxBytes); distances
-// are exact either way, so solutions do not depend on the mode.
+// are exact either way, so solutions do not depend on the mode. On small maps (kBfsFirstCells)
+// every search is such a BFS from the start, run bit-parallel over row bitsets (bit_layer) where
+// the map is compact enough for that to be cheaper.
 //
 // Thread safety, as DistanceTable: queries for different agents may run concurrently; queries
 // for one agent must come from one thread at a time (FHHF partitions every parallel stage by
@@ -153,7 +155,7 @@ class DistanceOracle final : public Distances {
 
   void init(int agent, Search& s, int32_t goal);
   // Lazy BFS mode (distance_oracle_goals.cpp).
-  // `agent` >= 0: in the agent's slab slices (small maps), else in vectors of its own.
+  // `agent` >= 0: bit-parallel in the agent's slab slices (bit_bfs_), else in vectors of its own.
   void init_bfs(Search& s, int32_t goal, int agent = -1);
   int32_t bfs_get(int agent, Search& s, int32_t cell);
   int32_t bfs_known(const Search& s, int32_t cell) const;
@@ -229,6 +231,7 @@ class DistanceOracle final : public Distances {
   int32_t passable_count_ = 0;
   bool bfs_allowed_ = false;
   bool bfs_first_ = false;  // every search a BFS (small maps, see kBfsFirstCells)
+  bool bit_bfs_ = false;    // and bit-parallel, in the slabs (compact maps, see the constructor)
   int64_t bfs_switch_ = 0;
   int64_t retired_expansions_ = 0;
   int64_t retired_local_answers_ = 0, retired_local_expanded_ = 0;

@@ -72,7 +72,7 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
   }
   // Otherwise a fresh search: a lazy BFS where the tables fit, else the reverse A* in the
   // agent's slab slice at its next query.
-  if (bfs_allowed_) init_bfs(s, goal, bfs_first_ ? agent : -1);
+  if (bfs_allowed_) init_bfs(s, goal, bit_bfs_ ? agent : -1);
 }
 
 void DistanceOracle::own_bfs(Search& s) const {

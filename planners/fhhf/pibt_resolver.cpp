@@ -49,6 +49,7 @@ class PibtResolver final : public ConflictResolver {
     for (int a : group) bound += std::max(0, ctx.dist->get(a, ctx.current[size_t(a)]) - steps);
     int64_t best = -1;
     for (int attempt = 0; attempt < attempts_ && best != bound; ++attempt) {
+      if (attempt > 0 && out_of_time(ctx)) break;
       const int64_t score = plan_once(ctx, group, committed, attempt, steps, s);
       if (score >= 0 && (best < 0 || score < best)) {
         best = score;
@@ -64,6 +65,15 @@ class PibtResolver final : public ConflictResolver {
   }
 
  private:
+  // Under a step time limit only (without one nothing reads the clock): less is left of the
+  // step than a quarter of the limit. A giant group's rollouts (900 members at 10,000 agents)
+  // cost more than a whole step; cut, the group counts as failed and the step goes to the
+  // fallback, or the best attempt so far is kept.
+  static bool out_of_time(const StageContext& ctx) {
+    return ctx.budget != nullptr && ctx.budget->has_step_time_limit() &&
+           ctx.budget->remaining_ms() < 0.25 * ctx.budget->step_time_limit_ms();
+  }
+
   struct Obstacles {
     const kernels::HorizonReservationTable* table;
     int k;  // arrival offset of this kernel step
@@ -113,6 +123,7 @@ class PibtResolver final : public ConflictResolver {
     }
     auto dist = [&](int i, int32_t c) { return ctx.dist->get(group[size_t(i)], c); };
     for (int k = 0; k < steps; ++k) {
+      if (out_of_time(ctx)) return -1;
       for (int i = 0; i < m; ++i) s.order[size_t(i)] = i;
       s.prio.sort(s.order);
       std::fill(s.to.begin(), s.to.end(), kernels::PibtKernel::kUndecided);

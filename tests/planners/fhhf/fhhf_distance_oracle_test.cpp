@@ -3,6 +3,8 @@
 // through the framework's Distances interface, with the one infinity it defines.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "mapfbench/distance_table.hpp"
 #include "mapfbench/rng.hpp"
 #include "planners/fhhf/distance_oracle.hpp"
@@ -174,6 +176,66 @@ TEST(FhhfDistanceOracle, SmallMapsSearchByBfsFromTheStart) {
       }
   }
   EXPECT_EQ(oracle.bfs_searches(), inst.num_agents());
+}
+
+// A long thin map (wide rows, few of them per cell) takes the queue BFS instead of the
+// bit-parallel one; both are exact, and goal changes move searches between the modes' memory.
+TEST(FhhfDistanceOracle, WideSmallMapsSearchByQueueBfsAndStayExact) {
+  const Instance inst = testing::random_instance(300, 12, 0.2, 12, 5);
+  const Grid& g = *inst.grid;
+  DistanceOracle oracle(g, inst.goals);
+  DistanceTable bfs(g, inst.goals);
+  for (int a = 0; a < inst.num_agents(); ++a)
+    for (int32_t c = 0; c < g.size(); c += 5)
+      if (g.passable(c)) {
+        EXPECT_EQ(oracle.get(a, c), bfs.get(a, c)) << a << " " << c;
+      }
+  EXPECT_EQ(oracle.bfs_searches(), inst.num_agents());
+  // New goals (a cached old one comes back), queried part-way, then in full.
+  std::vector<int32_t> goals(inst.goals.begin(), inst.goals.end());
+  std::rotate(goals.begin(), goals.begin() + 1, goals.end());
+  for (int a = 0; a < inst.num_agents(); ++a) {
+    oracle.set_goal(a, goals[size_t(a)]);
+    oracle.get(a, inst.starts[size_t(a)]);
+  }
+  DistanceTable rotated(g, goals);
+  for (int a = 0; a < inst.num_agents(); ++a) oracle.set_goal(a, inst.goals[size_t(a)]);
+  for (int a = 0; a < inst.num_agents(); ++a)
+    for (int32_t c = 0; c < g.size(); c += 3)
+      if (g.passable(c)) {
+        EXPECT_EQ(oracle.get(a, c), bfs.get(a, c)) << a << " " << c;
+      }
+  for (int a = 0; a < inst.num_agents(); ++a) oracle.set_goal(a, goals[size_t(a)]);
+  for (int a = 0; a < inst.num_agents(); ++a)
+    for (int32_t c = 0; c < g.size(); c += 3)
+      if (g.passable(c)) {
+        EXPECT_EQ(oracle.get(a, c), rotated.get(a, c)) << a << " " << c;
+      }
+}
+
+// The bit-parallel BFS, with goal changes: a search part-way through is cached and taken back.
+TEST(FhhfDistanceOracle, BitParallelBfsSurvivesGoalChangesExactly) {
+  const Instance inst = testing::random_instance(60, 40, 0.2, 16, 9);
+  const Grid& g = *inst.grid;
+  DistanceOracle oracle(g, inst.goals);
+  std::vector<int32_t> goals(inst.goals.begin(), inst.goals.end());
+  std::rotate(goals.begin(), goals.begin() + 3, goals.end());
+  for (int a = 0; a < inst.num_agents(); ++a) oracle.get(a, inst.starts[size_t(a)]);
+  for (int a = 0; a < inst.num_agents(); ++a) oracle.set_goal(a, goals[size_t(a)]);
+  for (int a = 0; a < inst.num_agents(); ++a) oracle.get(a, inst.starts[size_t(a)]);
+  for (int a = 0; a < inst.num_agents(); ++a) oracle.set_goal(a, inst.goals[size_t(a)]);
+  DistanceTable bfs(g, inst.goals), rotated(g, goals);
+  for (int a = 0; a < inst.num_agents(); ++a)
+    for (int32_t c = 0; c < g.size(); c += 3)
+      if (g.passable(c)) {
+        EXPECT_EQ(oracle.get(a, c), bfs.get(a, c)) << a << " " << c;
+      }
+  for (int a = 0; a < inst.num_agents(); ++a) oracle.set_goal(a, goals[size_t(a)]);
+  for (int a = 0; a < inst.num_agents(); ++a)
+    for (int32_t c = 0; c < g.size(); c += 3)
+      if (g.passable(c)) {
+        EXPECT_EQ(oracle.get(a, c), rotated.get(a, c)) << a << " " << c;
+      }
 }
 
 }  // namespace
