@@ -593,9 +593,12 @@ bool FhhfPlanner::pibt_step() {
   mapfbench::parallel_for(tbb::blocked_range<int>(0, n, 256),
                           [&](const tbb::blocked_range<int>& r) {
                             for (int a = r.begin(); a < r.end(); ++a) {
-                              if (next_[size_t(a)] != kernels::PibtKernel::kUndecided) continue;
-                              const int32_t here = current_[size_t(a)];
                               int32_t* out = &fan_dist_[size_t(a) * kFanout];
+                              if (next_[size_t(a)] != kernels::PibtKernel::kUndecided) {
+                                out[kFanout - 1] = kNotLookedUp;  // fixed: asked only by swaps
+                                continue;
+                              }
+                              const int32_t here = current_[size_t(a)];
                               size_t k = 0;
                               for (int32_t c : grid_->neighbors(here)) out[k++] = dist(a, c);
                               out[kFanout - 1] = dist(a, here);
@@ -604,6 +607,7 @@ bool FhhfPlanner::pibt_step() {
   auto d = [&](int i, int32_t c) {
     const int32_t here = current_[size_t(i)];
     const int32_t* in = &fan_dist_[size_t(i) * kFanout];
+    if (in[kFanout - 1] == kNotLookedUp) return dist(i, c);
     if (c == here) return in[kFanout - 1];
     size_t k = 0;
     for (int32_t u : grid_->neighbors(here)) {

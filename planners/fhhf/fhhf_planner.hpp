@@ -122,6 +122,7 @@ class FhhfPlanner final : public OnlinePlanner {
   // fallback_step: each agent's distances at its neighbours and its cell (kFanout slots, in
   // the grid's neighbour order, its own cell last), looked up in parallel before the PIBT step.
   static constexpr size_t kFanout = 5;
+  static constexpr int32_t kNotLookedUp = -2;  // an agent's last slot: its step was fixed
   std::vector<int32_t> fan_dist_;
   double pibt_step_ms_ = -1;  // recent cost of one PIBT step over everyone (only read by late())
   double fallback_cost_ms_ = -1;  // the last fallback_step's fixed cost (see there)
