@@ -9,6 +9,13 @@ a group (seeds, repeats), with n stated.
     python3 analysis/lifelong.py table RESULTS... --wide     # one row per instance and N
     python3 analysis/lifelong.py figure RESULTS... --out throughput.png
     python3 analysis/lifelong.py trips --map MAP --solution SOL.txt --events EVENTS.jsonl
+    python3 analysis/lifelong.py seeds RESULTS... --base pibt --other fhhf
+
+`seeds` compares two planners over a family of generated problems (the same map and N, many
+tasks seeds): one row per tasks seed with both throughputs and their ratio, then per N the
+mean and median of each, the median and geometric mean of the per-seed ratio, and the sign
+count (seeds where the other planner is ahead / behind / equal) with its two-sided sign-test
+p-value. Only seeds both planners completed are paired; the rest are counted as unpaired.
 
 `trips` reads one run's executed solution and finished errands (`mapfbench lifelong --output
 SOL.txt --events EVENTS.jsonl`) and compares every trip (from an agent's previous finished
@@ -22,6 +29,7 @@ except the figure, which needs matplotlib.
 import argparse
 import heapq
 import json
+import math
 import os
 import statistics
 import sys
@@ -296,6 +304,96 @@ def trip_summary(rows):
                statistics.fmean(excess), 100.0 * late / len(excess)))
 
 
+def pair_seeds(records, base, other):
+    """{(instance, agents): [(tasks_seed, base throughput, other throughput)]}, sorted by seed,
+    and how many records found no completed partner. Records are paired on instance, N, tasks
+    seed and planner seed; a label listed twice for one key is an error (rerun into a fresh
+    folder, or give one of the runs another label)."""
+    runs = {}
+    for r in records:
+        label = r.get("label") or r.get("planner")
+        if label not in (base, other) or r.get("tasks_seed") is None:
+            continue
+        key = (instance_of(r), r.get("agents"), r.get("tasks_seed"), r.get("seed"))
+        slot = runs.setdefault(key, {})
+        if label in slot:
+            raise LifelongError("%s: a second %s run for %s N=%s tasks seed %s seed %s (first at %s)"
+                                % (r.get("_where", "record"), label, key[0],
+                                   key[1], key[2], key[3], slot[label].get("_where", "?")))
+        slot[label] = r
+    families, unpaired = {}, 0
+    for (inst, agents, tseed, _), slot in sorted(runs.items(),
+                                                 key=lambda kv: (kv[0][0], kv[0][1] or 0,
+                                                                 kv[0][2], kv[0][3] or 0)):
+        b, o = slot.get(base), slot.get(other)
+        if not (b and o and b.get("success") and o.get("success")
+                and b.get("throughput") and o.get("throughput") is not None):
+            unpaired += len(slot)
+            continue
+        families.setdefault((inst, agents), []).append((tseed, b["throughput"], o["throughput"]))
+    return families, unpaired
+
+
+def sign_test_p(ahead, behind):
+    """Two-sided exact sign-test p-value (ties dropped): how often a fair coin gives a split at
+    least this uneven."""
+    n = ahead + behind
+    if n == 0:
+        return 1.0
+    k = min(ahead, behind)
+    tail = sum(math.comb(n, i) for i in range(k + 1)) / 2.0 ** n
+    return min(1.0, 2.0 * tail)
+
+
+def seeds_summary(rows):
+    """The family figures of [(tasks_seed, base, other)]."""
+    ratios = [o / b for _, b, o in rows]
+    ahead = sum(1 for _, b, o in rows if o > b)
+    behind = sum(1 for _, b, o in rows if o < b)
+    return {
+        "n": len(rows),
+        "base_mean": statistics.fmean(b for _, b, _ in rows),
+        "other_mean": statistics.fmean(o for _, _, o in rows),
+        "base_median": statistics.median(b for _, b, _ in rows),
+        "other_median": statistics.median(o for _, _, o in rows),
+        "ratio_median": statistics.median(ratios),
+        "ratio_geomean": math.exp(statistics.fmean(math.log(r) for r in ratios)),
+        "ahead": ahead,
+        "behind": behind,
+        "equal": len(rows) - ahead - behind,
+        "p": sign_test_p(ahead, behind),
+    }
+
+
+def seeds_tables(families, base, other, unpaired=0):
+    """Markdown: per family a per-seed table, then one summary table over the families."""
+    if not families:
+        raise LifelongError("no tasks seed has completed runs of both %s and %s" % (base, other))
+    out = []
+    for (inst, agents), rows in sorted(families.items(), key=lambda kv: (kv[0][0], kv[0][1] or 0)):
+        out.append("%s, N = %s" % (inst, _fmt(agents)))
+        out.append("")
+        out.append("| tasks seed | %s | %s | %s / %s |" % (base, other, other, base))
+        out.append("|---:|---:|---:|---:|")
+        for tseed, b, o in rows:
+            out.append("| %d | %.4f | %.4f | %.4f |" % (tseed, b, o, o / b))
+        out.append("")
+    out.append("| instance | N | seeds | %s mean | %s mean | %s median | %s median | ratio median "
+               "| ratio geomean | %s ahead / behind / equal | sign-test p |"
+               % (base, other, base, other, other))
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
+    for (inst, agents), rows in sorted(families.items(), key=lambda kv: (kv[0][0], kv[0][1] or 0)):
+        s = seeds_summary(rows)
+        out.append("| %s | %s | %d | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %d / %d / %d | %.3f |"
+                   % (inst, _fmt(agents), s["n"], s["base_mean"], s["other_mean"],
+                      s["base_median"], s["other_median"], s["ratio_median"], s["ratio_geomean"],
+                      s["ahead"], s["behind"], s["equal"], s["p"]))
+    if unpaired:
+        out.append("")
+        out.append("%d run(s) without a completed partner left out." % unpaired)
+    return "\n".join(out)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="command", required=True)
@@ -309,6 +407,10 @@ def main(argv=None):
     r.add_argument("--map", required=True)
     r.add_argument("--solution", required=True, help="mapfbench lifelong --output")
     r.add_argument("--events", required=True, help="mapfbench lifelong --events")
+    s = sub.add_parser("seeds", help="two planners over tasks seeds: per seed, mean, median, signs")
+    s.add_argument("results", nargs="+")
+    s.add_argument("--base", required=True, help="the planner label compared against")
+    s.add_argument("--other", required=True, help="the planner label compared")
     args = ap.parse_args(argv)
     try:
         if args.command == "trips":
@@ -317,6 +419,10 @@ def main(argv=None):
         records = load(args.results)
         if not records:
             raise LifelongError("no lifelong records in %s" % ", ".join(args.results))
+        if args.command == "seeds":
+            families, unpaired = pair_seeds(records, args.base, args.other)
+            print(seeds_tables(families, args.base, args.other, unpaired))
+            return 0
         rows = summarize(records)
         if args.command == "table":
             print(wide_table(rows) if args.wide else table(rows))

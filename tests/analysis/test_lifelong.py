@@ -149,5 +149,77 @@ class Trips(unittest.TestCase):
             lifelong.trips(m, sol, ev)
 
 
+class Seeds(unittest.TestCase):
+    def rec(self, label, tasks_seed, throughput, agents=200, success=True):
+        r = record(label, agents, throughput, 1.0, success=success)
+        r["tasks_seed"] = tasks_seed
+        r["run_id"] = "%s-%d-%d" % (label, agents, tasks_seed)
+        return r
+
+    def write(self, records):
+        d = tempfile.mkdtemp()
+        with open(os.path.join(d, "results.jsonl"), "w", encoding="utf-8") as f:
+            for r in records:
+                f.write(json.dumps(r) + "\n")
+        return d
+
+    def test_per_seed_rows_and_family_figures(self):
+        # Seeds 0-3: fhhf ahead on 1 and 3, behind on 0, equal on 2; seed 4 has no pibt run,
+        # seed 5's pibt run failed: both left out of the pairs.
+        recs = [self.rec("pibt", 0, 10.0), self.rec("fhhf", 0, 9.0),
+                self.rec("pibt", 1, 10.0), self.rec("fhhf", 1, 12.0),
+                self.rec("pibt", 2, 8.0), self.rec("fhhf", 2, 8.0),
+                self.rec("pibt", 3, 5.0), self.rec("fhhf", 3, 6.0),
+                self.rec("fhhf", 4, 7.0),
+                self.rec("pibt", 5, 1.0, success=False), self.rec("fhhf", 5, 7.0),
+                self.rec("pibt", 0, 50.0, agents=1000), self.rec("fhhf", 0, 55.0, agents=1000),
+                self.rec("windowed", 0, 99.0)]
+        families, unpaired = lifelong.pair_seeds(lifelong.load([self.write(recs)]), "pibt", "fhhf")
+        self.assertEqual(families[("wh", 200)],
+                         [(0, 10.0, 9.0), (1, 10.0, 12.0), (2, 8.0, 8.0), (3, 5.0, 6.0)])
+        self.assertEqual(unpaired, 3)
+        s = lifelong.seeds_summary(families[("wh", 200)])
+        self.assertEqual((s["n"], s["ahead"], s["behind"], s["equal"]), (4, 2, 1, 1))
+        self.assertAlmostEqual(s["base_mean"], 8.25)
+        self.assertAlmostEqual(s["other_mean"], 8.75)
+        self.assertAlmostEqual(s["base_median"], 9.0)
+        self.assertAlmostEqual(s["other_median"], 8.5)
+        # Ratios 0.9, 1.2, 1.0, 1.2: median 1.1.
+        self.assertAlmostEqual(s["ratio_median"], 1.1)
+        self.assertAlmostEqual(s["ratio_geomean"], (0.9 * 1.2 * 1.0 * 1.2) ** 0.25)
+        # Two ahead and one behind (the tie dropped): P(split at least this uneven) = 1.
+        self.assertEqual(s["p"], 1.0)
+        text = lifelong.seeds_tables(families, "pibt", "fhhf", unpaired).splitlines()
+        self.assertEqual(text[0], "wh, N = 200")
+        self.assertEqual(text[2], "| tasks seed | pibt | fhhf | fhhf / pibt |")
+        self.assertEqual(text[4], "| 0 | 10.0000 | 9.0000 | 0.9000 |")
+        self.assertIn("| wh | 200 | 4 | 8.2500 | 8.7500 | 9.0000 | 8.5000 | 1.1000 |", "\n".join(text))
+        self.assertIn("| 2 / 1 / 1 | 1.000 |", "\n".join(text))
+        self.assertIn("| wh | 1000 | 1 |", "\n".join(text))
+        self.assertEqual(text[-1], "3 run(s) without a completed partner left out.")
+
+    def test_sign_test(self):
+        self.assertEqual(lifelong.sign_test_p(0, 0), 1.0)
+        # 10 of 10 one way: 2 / 1024.
+        self.assertAlmostEqual(lifelong.sign_test_p(10, 0), 2.0 / 1024)
+        # 12 against 8: the tails up to 8 of 20, doubled.
+        tail = sum(__import__("math").comb(20, i) for i in range(9)) / 2.0 ** 20
+        self.assertAlmostEqual(lifelong.sign_test_p(12, 8), 2 * tail)
+
+    def test_cli_and_errors(self):
+        d = self.write([self.rec("pibt", 0, 10.0), self.rec("fhhf", 0, 11.0)])
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            self.assertEqual(lifelong.main(["seeds", d, "--base", "pibt", "--other", "fhhf"]), 0)
+        self.assertIn("| 0 | 10.0000 | 11.0000 | 1.1000 |", out.getvalue())
+        with contextlib.redirect_stderr(io.StringIO()) as err:
+            self.assertEqual(lifelong.main(["seeds", d, "--base", "pibt", "--other", "x"]), 2)
+        self.assertIn("error: no tasks seed has completed runs of both pibt and x", err.getvalue())
+        twice = self.write([self.rec("pibt", 0, 10.0), self.rec("pibt", 0, 10.5)])
+        with self.assertRaisesRegex(lifelong.LifelongError,
+                                    r"results.jsonl:2: a second pibt run for wh N=200 tasks seed 0"):
+            lifelong.pair_seeds(lifelong.load([twice]), "pibt", "fhhf")
+
+
 if __name__ == "__main__":
     unittest.main()
