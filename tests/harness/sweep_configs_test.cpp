@@ -44,6 +44,8 @@ const std::map<std::string, size_t> kRuns = {
     {"lifelong/lorr.yaml", 4},
     {"lifelong/warehouse.yaml", 12},
     {"lifelong/quick.yaml", 18},
+    {"lifelong/warehouse-seeds.yaml", 40},
+    {"lifelong/warehouse-seeds-1000.yaml", 20},
     {"bench/cold-start.yaml", 60},
     {"bench/cold-start-process.yaml", 60},
     {"scale/scale-maps.yaml", 300},
