@@ -8,5 +8,10 @@ step_time_limit_ms: 100
 planners:
   - planner: fhhf
   - planner: pibt
+  # fhhf_plus's registered defaults (H = 25, 128 refinement iterations per step) are chosen on
+  # one-shot instances and fill a 100 ms step; lifelong runs take a shorter horizon and fewer
+  # iterations (measured: docs/lifelong.md, "fhhf_plus for lifelong runs").
   - planner: fhhf_plus
+    label: fhhf_plus-lifelong
+    params: {horizon: 10, refiner.iterations: 32}
   - planner: windowed
