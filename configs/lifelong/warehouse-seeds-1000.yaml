@@ -1,7 +1,7 @@
 # The generated warehouse as a family of problems at N = 1,000: FHHF against PIBT on tasks
-# seeds 0 to 9, 5,000 steps (docs/lifelong.md, "The N = 200 warehouse over tasks seeds").
-#   build/mapfbench sweep configs/lifelong/warehouse-seeds-1000.yaml --out results/lifelong-seeds
-#   python3 analysis/lifelong.py seeds results/lifelong-seeds --base pibt --other fhhf
+# seeds 0 to 9, 5,000 steps (docs/lifelong.md, "The generated warehouse as a family of problems").
+#   build/mapfbench sweep configs/lifelong/warehouse-seeds-1000.yaml --out results/lifelong-seeds-1000
+#   python3 analysis/lifelong.py seeds results/lifelong-seeds-1000 --base pibt --other fhhf
 name: lifelong-warehouse-seeds-1000
 seeds: [0]
 threads: 2
