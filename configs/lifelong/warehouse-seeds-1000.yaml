@@ -1,5 +1,6 @@
 # The generated warehouse as a family of problems at N = 1,000: FHHF against PIBT on tasks
-# seeds 0 to 9, 5,000 steps (docs/lifelong.md, "The generated warehouse as a family of problems").
+# seeds 0 to 9, 5,000 steps (docs/lifelong.md, "The generated warehouse as a family of
+# problems").
 #   build/mapfbench sweep configs/lifelong/warehouse-seeds-1000.yaml --out results/lifelong-seeds-1000
 #   python3 analysis/lifelong.py seeds results/lifelong-seeds-1000 --base pibt --other fhhf
 name: lifelong-warehouse-seeds-1000

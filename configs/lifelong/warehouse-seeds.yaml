@@ -1,7 +1,7 @@
 # The generated warehouse as a family of problems: FHHF against PIBT on tasks seeds 0 to 19 at
-# N = 200, 5,000 steps (docs/lifelong.md, "The generated warehouse as a family of problems"). One tasks
-# seed's sign can be decided by where the greedy scheduler happens to send the agents; this
-# sweep reports the whole family. N = 1,000: configs/lifelong/warehouse-seeds-1000.yaml.
+# N = 200, 5,000 steps (docs/lifelong.md, "The generated warehouse as a family of problems").
+# One tasks seed's sign can be decided by where the greedy scheduler happens to send the agents;
+# this sweep reports the whole family. N = 1,000: configs/lifelong/warehouse-seeds-1000.yaml.
 #   build/mapfbench sweep configs/lifelong/warehouse-seeds.yaml --out results/lifelong-seeds
 #   python3 analysis/lifelong.py seeds results/lifelong-seeds --base pibt --other fhhf
 name: lifelong-warehouse-seeds
