@@ -98,6 +98,20 @@ struct LocalScratch {
 };
 thread_local LocalScratch local_scratch;
 
+// `count` elements of T, untouched, in `owner`, aligned to and advised onto huge pages.
+template <class T>
+T* huge_array(std::unique_ptr<T[]>& owner, size_t count) {
+  constexpr size_t kHuge = size_t(2) << 20;
+  const size_t bytes = count * sizeof(T) + kHuge;
+  owner = std::make_unique_for_overwrite<T[]>(bytes / sizeof(T) + 1);
+  const uintptr_t raw = reinterpret_cast<uintptr_t>(owner.get());
+  const uintptr_t aligned = (raw + kHuge - 1) & ~(uintptr_t(kHuge) - 1);
+#ifdef MADV_HUGEPAGE
+  madvise(reinterpret_cast<void*>(aligned), bytes - kHuge, MADV_HUGEPAGE);
+#endif
+  return reinterpret_cast<T*>(aligned);
+}
+
 }  // namespace
 
 DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks,
@@ -125,10 +139,15 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     x_[size_t(c)] = grid.x(c);
     y_[size_t(c)] = grid.y(c);
   }
-  build_landmarks(landmarks);
   // The BFS mode's index of the passable cells, where every agent's table would fit.
   int32_t passable = 0;
   for (int32_t c = 0; c < grid.size(); ++c) passable += grid.passable(c) ? 1 : 0;
+  const bool bfs_only = passable <= bfs_first_cells &&
+                        size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes;
+  // Where every search is a BFS the heuristic only serves the fallback's estimates under a
+  // step time limit: Manhattan does, and the landmarks' BFS (a tenth of the first step on the
+  // smallest maps) is skipped.
+  if (!bfs_only) build_landmarks(landmarks);
   if (size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes) {
     passable_index_.assign(size_t(grid.size()), -1);
     for (int32_t c = 0; c < grid.size(); ++c)
@@ -136,6 +155,32 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     bfs_allowed_ = true;
     bfs_switch_ = std::max<int64_t>(kBfsSwitch, passable / 32);
     bfs_first_ = passable <= bfs_first_cells;
+    passable_offsets_.reserve(size_t(passable_count_) + 1);
+    passable_offsets_.push_back(0);
+    for (int32_t c = 0; c < grid.size(); ++c) {
+      if (!grid.passable(c)) continue;
+      for (int32_t n : grid.neighbors(c)) passable_adjacency_.push_back(passable_index_[size_t(n)]);
+      passable_offsets_.push_back(int32_t(passable_adjacency_.size()));
+    }
+    // The bit-parallel BFS costs a pass over the rows of its frontier's span per layer, the
+    // queue a visit per cell: where layers x rows x words (about (width + height) x height x
+    // words) exceed 4 x the passable cells, e.g. sparse 150 x 250 mansions with distances of
+    // hundreds, the queue is cheaper (measured: ht_mansion_n's first step doubled).
+    const int64_t words_per_row = (grid.width() + 63) / 64;
+    bit_bfs_ =
+        bfs_first_ && int64_t(grid.width() + grid.height()) * grid.height() * words_per_row <=
+                          4 * int64_t(passable);
+    if (bit_bfs_) {
+      bfs_slab_base_ = huge_array(bfs_slab_, size_t(grid.size()) * goals.size());
+      bit_words_ = (grid.width() + 63) / 64;
+      const size_t words = size_t(grid.height()) * size_t(bit_words_);
+      passable_bits_.assign(words, 0);
+      for (int32_t c = 0; c < grid.size(); ++c)
+        if (grid.passable(c))
+          passable_bits_[size_t(grid.y(c)) * size_t(bit_words_) + size_t(grid.x(c) / 64)] |=
+              uint64_t(1) << (grid.x(c) % 64);
+      bits_slab_base_ = huge_array(bits_slab_, 3 * words * goals.size());
+    }
   }
 }
 
@@ -247,7 +292,7 @@ const int32_t* DistanceOracle::find(const Search& s, int32_t cell) const {
 }
 
 int32_t DistanceOracle::known(const Search& s, int32_t cell) const {
-  if (!s.bfs.empty()) return bfs_known(s, cell);
+  if (s.bfs != nullptr) return bfs_known(s, cell);
   const int32_t* v = find(s, cell);
   if (v == nullptr) return s.exhausted ? kInf : -1;
   if (*v <= kClosed0) return kClosed0 - *v;
@@ -369,7 +414,7 @@ int32_t DistanceOracle::local_search(Search& s, int32_t cell) {
 
 int32_t DistanceOracle::peek(int agent, int32_t cell) const {
   const Search& s = searches_[size_t(agent)];
-  return s.table == nullptr && s.bfs.empty() ? -1 : known(s, cell);
+  return s.table == nullptr && s.bfs == nullptr ? -1 : known(s, cell);
 }
 
 void DistanceOracle::retarget(Search& s, int32_t target) {
@@ -387,10 +432,10 @@ void DistanceOracle::retarget(Search& s, int32_t target) {
 
 int32_t DistanceOracle::get(int agent, int32_t cell) {
   Search& s = searches_[size_t(agent)];
-  if (!s.bfs.empty()) return bfs_get(agent, s, cell);
+  if (s.bfs != nullptr) return bfs_get(agent, s, cell);
   if (s.table == nullptr) {
     if (bfs_first_ && !s.no_bfs) {
-      init_bfs(s, goals_[size_t(agent)]);
+      init_bfs(s, goals_[size_t(agent)], bit_bfs_ ? agent : -1);
       return bfs_get(agent, s, cell);
     }
     init(agent, s, goals_[size_t(agent)]);

@@ -28,7 +28,9 @@
 // so is every search for a new goal (lifelong set_goal). The BFS settles a disk around the goal
 // at a few nanoseconds a cell, after which every query inside it is one array read, never a
 // local search or a re-aiming. Only where the tables of all agents fit (kBfsMaxBytes); distances
-// are exact either way, so solutions do not depend on the mode.
+// are exact either way, so solutions do not depend on the mode. On small maps (kBfsFirstCells)
+// every search is such a BFS from the start, run bit-parallel over row bitsets (bit_layer) where
+// the map is compact enough for that to be cheaper.
 //
 // Thread safety, as DistanceTable: queries for different agents may run concurrently; queries
 // for one agent must come from one thread at a time (FHHF partitions every parallel stage by
@@ -73,6 +75,11 @@ class DistanceOracle final : public Distances {
     return k >= 0 ? k : heuristic(cell, goals_[size_t(agent)]);
   }
 
+  // The heuristic alone (admissible), for a caller that has just peeked in vain.
+  int32_t lower_bound(int agent, int32_t cell) const {
+    return heuristic(cell, goals_[size_t(agent)]);
+  }
+
   int num_agents() const override { return static_cast<int>(searches_.size()); }
   // Landmarks in use: those asked for, or 0 where Manhattan is as good (see build_landmarks).
   int num_landmarks() const { return num_landmarks_; }
@@ -106,11 +113,22 @@ class DistanceOracle final : public Distances {
   // table's g for its cell differs. The first table of every agent is a slice of one shared
   // slab (see slab_), later ones are the agent's own vector.
   struct Search {
-    // Lazy BFS mode (after a goal change): distance per passable cell (kUnseen16 = not yet),
-    // the cells of the frontier still to expand from `head` on. Empty `bfs`: reverse A* mode.
-    std::vector<uint16_t> bfs;
+    // Lazy BFS mode; null `bfs`: reverse A* mode. Either bit-parallel in the agent's slices of
+    // the shared slabs (small maps, `bits` set): distance per cell of the grid (kUnseen16 = not
+    // yet), the visited cells and two frontier buffers as row bitsets (see bit_layer), the
+    // current one `bit_cur`, its rows [bit_lo, bit_hi] (empty when bit_lo > bit_hi), the rows
+    // buffer b may hold non-zero [bit_rows[b][0], bit_rows[b][1]], and the distance of the
+    // current frontier. Or in vectors of its own: distance per passable cell and the passable
+    // indices of the frontier still to expand from `head` on (compacted now and then).
+    uint16_t* bfs = nullptr;
+    std::vector<uint16_t> bfs_owned;
     std::vector<int32_t> frontier;
     size_t head = 0;
+    uint64_t* bits = nullptr;
+    int32_t bit_lo = 0, bit_hi = -1;
+    int32_t bit_rows[2][2] = {{0, -1}, {0, -1}};
+    uint8_t bit_cur = 0;
+    uint16_t bit_dist = 0;
     Slot* table = nullptr;
     std::vector<Slot> owned;
     uint32_t mask = 0;
@@ -137,9 +155,18 @@ class DistanceOracle final : public Distances {
 
   void init(int agent, Search& s, int32_t goal);
   // Lazy BFS mode (distance_oracle_goals.cpp).
-  void init_bfs(Search& s, int32_t goal);
+  // `agent` >= 0: bit-parallel in the agent's slab slices (bit_bfs_), else in vectors of its own.
+  void init_bfs(Search& s, int32_t goal, int agent = -1);
   int32_t bfs_get(int agent, Search& s, int32_t cell);
   int32_t bfs_known(const Search& s, int32_t cell) const;
+  // Expands a BFS of its own until passable index `want` has a distance (or the frontier is
+  // empty).
+  void bfs_expand(Search& s, size_t want);
+  // Bit-parallel BFS: expands the frontier by one layer at once, 64 cells per word.
+  void bit_layer(Search& s);
+  // Moves a search out of the shared slabs into vectors of its own (before the goal cache
+  // keeps it: the agent's slab slices go to its next search).
+  void own_bfs(Search& s) const;
   int32_t* slot(Search& s, int32_t cell);  // finds or inserts (value -1 = new, never seen)
   const int32_t* find(const Search& s, int32_t cell) const;
   void grow(Search& s);
@@ -188,9 +215,23 @@ class DistanceOracle final : public Distances {
   struct GoalCache;
   std::shared_ptr<GoalCache> goal_cache_;
   std::vector<int32_t> passable_index_;  // cell -> index among passable cells, -1 blocked (BFS)
+  // Neighbours in passable-index space (CSR), so the BFS never maps cells back and forth.
+  std::vector<int32_t> passable_offsets_, passable_adjacency_;
+  // Small maps (bfs_first_): every agent's BFS table (per cell of the grid), one slice per agent,
+  // allocated once untouched and advised onto huge pages (a fresh vector per agent was hundreds of
+  // page faults in the first step, contended between the threads).
+  std::unique_ptr<uint16_t[]> bfs_slab_;
+  uint16_t* bfs_slab_base_ = nullptr;
+  // Bit-parallel BFS (bfs_first_ maps): the passable cells as row bitsets, words per row, and
+  // the agents' bitsets (visited + two frontiers, 3 * rows * words each).
+  std::vector<uint64_t> passable_bits_;
+  int32_t bit_words_ = 0;
+  std::unique_ptr<uint64_t[]> bits_slab_;
+  uint64_t* bits_slab_base_ = nullptr;
   int32_t passable_count_ = 0;
   bool bfs_allowed_ = false;
   bool bfs_first_ = false;  // every search a BFS (small maps, see kBfsFirstCells)
+  bool bit_bfs_ = false;    // and bit-parallel, in the slabs (compact maps, see the constructor)
   int64_t bfs_switch_ = 0;
   int64_t retired_expansions_ = 0;
   int64_t retired_local_answers_ = 0, retired_local_expanded_ = 0;
