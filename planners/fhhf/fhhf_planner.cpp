@@ -40,6 +40,13 @@ double ms_since(Clock::time_point& t0) {
 FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
     : seed_(ctx.seed),
       horizon_(params.get<int>("horizon", 10, "planning horizon H (timesteps)", at_least(1))),
+      full_horizon_(horizon_),
+      ramp_horizon_(params.get<int>(
+          "ramp_horizon", 0,
+          "horizon of the first step, doubled every step up to `horizon` (0: every step plans "
+          "`horizon` steps, the paper). The first action then costs a short plan instead of H "
+          "steps for every agent (TNBE); the refiner is skipped while the horizon is short",
+          at_least(0))),
       max_steps_(params.get<int>("max_steps", 20000, "step limit before giving up", at_least(1))),
       replan_rounds_(params.get<int>(
           "replan_rounds", 1,
@@ -128,6 +135,7 @@ void FhhfPlanner::reset(const Instance& instance) {
   if (fallback_swap_) kernel_->set_swap(goals_);
   checker_.emplace(*grid_);
   priorities_.reset(n, seed_);
+  horizon_ = ramp_step_horizon(0);
   paths_.resize(n, horizon_);
   committed_table_.reset(horizon_, size_t(n));
   committed_.assign(size_t(n), 0);
@@ -138,7 +146,27 @@ void FhhfPlanner::reset(const Instance& instance) {
   totals_ = Totals{};
   individual_->begin_run(n, horizon_);
   replanner_->begin_run(n, horizon_);
-  refiner_->begin_run(n, horizon_);
+  refiner_->begin_run(n, full_horizon_);  // it runs only at the full horizon
+}
+
+int FhhfPlanner::ramp_step_horizon(int t) const {
+  if (ramp_horizon_ == 0) return full_horizon_;
+  int64_t h = ramp_horizon_;
+  for (int k = 0; k < t && h < full_horizon_; ++k) h *= 2;
+  return int(std::min<int64_t>(h, full_horizon_));
+}
+
+// The ramp's steps are planned exactly as a step of that horizon would be: the plans, the
+// committed table and the individual planners' buffers all have its width (a few re-sizes per
+// run, only while the horizon grows).
+void FhhfPlanner::set_step_horizon(int h) {
+  if (h == horizon_) return;
+  const int n = int(current_.size());
+  horizon_ = h;
+  paths_.resize(n, horizon_);
+  committed_table_.reset(horizon_, size_t(n));
+  individual_->begin_run(n, horizon_);
+  replanner_->begin_run(n, horizon_);
 }
 
 StageContext FhhfPlanner::context() {
@@ -179,6 +207,7 @@ const Config& FhhfPlanner::step(const Budget& budget) {
   cut_ = false;
   step_budget_ = &budget;
   priorities_.advance(current_, goals_);
+  if (horizon_ != full_horizon_) set_step_horizon(ramp_step_horizon(t_));  // the ramp, if any
   const bool watched = watch_progress(budget);
   if (hold_ > 0) return finish_step(t0, ms, kHeld);
   if (!watched) return finish_step(t0, ms, kLate);
@@ -387,6 +416,7 @@ bool FhhfPlanner::relieve_congestion(const StageContext& ctx, const Budget& budg
 // After ⑤, not in the paper: the refiner improves the joint plan of a step whose every agent is
 // committed (the plans stay mutually conflict-free, so the committed table is not needed again).
 void FhhfPlanner::refine_plans(const StageContext& ctx, const Budget& budget) {
+  if (horizon_ < full_horizon_) return;  // the ramp's short first steps: their cost is TNBE
   if (std::all_of(committed_.begin(), committed_.end(), [](uint8_t c) { return c != 0; }))
     refiner_->refine(ctx, paths_, budget);
 }
@@ -614,10 +644,13 @@ MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf",
 // fhhf_plus's defaults, measured (docs/quality.md): H = 25 with 128 refinement iterations per step
 // beat H = 20 with 32 on the crowded warehouse (N = 900: 1.013 -> 1.009, the longer window routes
 // agents around gaps that resting agents close) and on the dense random-32-32-10 (1.83 -> 1.48).
+// The horizon ramps up from 2 (2, 4, 8, 16, 25 over the first five steps, no refinement before
+// 25): the first action no longer waits for 25-step plans of every agent (warehouse N = 900:
+// TNBE about 250 -> 50 ms, SOC/LB 1.0091 -> 1.0093 on random-1).
 MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf_plus",
-                   "FHHF, H = 25, prioritized then PIBT group resolver, windowed LNS refinement "
-                   "(128 iterations per step)",
-                   {"horizon", "25"}, {"resolver", "first_then"}, {"refiner", "window_lns"},
-                   {"refiner.iterations", "128"})
+                   "FHHF, H = 25 (ramped up from 2 over the first steps), prioritized then PIBT "
+                   "group resolver, windowed LNS refinement (128 iterations per step)",
+                   {"horizon", "25"}, {"ramp_horizon", "2"}, {"resolver", "first_then"},
+                   {"refiner", "window_lns"}, {"refiner.iterations", "128"})
 
 }  // namespace mapfbench::fhhf

@@ -40,7 +40,7 @@ class FhhfPlanner final : public OnlinePlanner {
   Json stats() const override;
   int max_steps() const override { return max_steps_; }
 
-  int horizon() const { return horizon_; }
+  int horizon() const { return full_horizon_; }  // the configured H (horizon_ ramps up to it)
 
  private:
   enum Stage { kIndividual, kDetect, kGroup, kResolve, kCongestion, kRefine, kMerge, kNumStages };
@@ -67,6 +67,10 @@ class FhhfPlanner final : public OnlinePlanner {
   bool cut(const Budget& budget, std::atomic<bool>& flag) const;
   bool pibt_around_committed();
   void record_stage_times(const std::array<double, kNumStages>& ms);
+  // The horizon ramp (ramp_horizon > 0): the horizon of step t, and the per-step buffers
+  // re-sized to it (stages 1-5 see it as ctx.horizon).
+  int ramp_step_horizon(int t) const;
+  void set_step_horizon(int h);
 
   void commit(int agent);
   void rebuild_committed();
@@ -79,7 +83,9 @@ class FhhfPlanner final : public OnlinePlanner {
 
   // Parameters and components.
   uint64_t seed_;
-  int horizon_;
+  int horizon_;       // this step's horizon: full_horizon_, or less while it ramps up
+  int full_horizon_;  // the `horizon` parameter
+  int ramp_horizon_;  // 0: every step plans full_horizon_ steps (the paper)
   int max_steps_;
   int replan_rounds_;
   bool stall_is_failure_;

@@ -156,12 +156,65 @@ TEST(FhhfPlus, IsFhhfWithTheRefinerAndTheSameAcrossThreadCounts) {
                                     {{"horizon", "10"},
                                      {"resolver", "first_then"},
                                      {"refiner", "window_lns"},
-                                     {"refiner.iterations", "128"}});
+                                     {"refiner.iterations", "128"},
+                                     {"ramp_horizon", "2"}});
   ASSERT_EQ(one.status, Status::solved) << one.message;
   EXPECT_FALSE(validate(inst, one.solution));
   EXPECT_TRUE(one.solution == two.solution) << "fhhf_plus differs between 1 and 2 threads";
   EXPECT_TRUE(one.solution == named.solution) << "fhhf_plus is not fhhf with its defaults";
   EXPECT_GT(one.stats["refiner"]["improved"].get<int64_t>(), 0);
+}
+
+TEST(FhhfRamp, PlansTheFirstStepAtTheShortHorizonAndSkipsTheRefinerWhileRamping) {
+  const Instance inst = random_instance(40, 40, 0.1, 200, 5);
+  const testing::Sets plus = {
+      {"horizon", "10"}, {"resolver", "first_then"}, {"refiner", "window_lns"}};
+  auto with = [&](testing::Sets sets, const testing::Sets& more) {
+    sets.insert(sets.end(), more.begin(), more.end());
+    auto out = run_fhhf(inst, sets, 3);
+    EXPECT_EQ(out.result.status, Status::solved) << out.result.message;
+    EXPECT_FALSE(out.violation);
+    return out.result;
+  };
+  const PlanResult off = with(plus, {});
+  const PlanResult zero = with(plus, {{"ramp_horizon", "0"}});
+  const PlanResult long_ramp = with(plus, {{"ramp_horizon", "10"}});  // starts at H: no ramp
+  const PlanResult ramp = with(plus, {{"ramp_horizon", "2"}});        // H = 2, 4, 8, then 10
+  const PlanResult short_h = with(plus, {{"horizon", "2"}, {"refiner", "none"}});
+  ASSERT_GT(ramp.solution.size(), 4u);
+  EXPECT_TRUE(off.solution == zero.solution) << "ramp_horizon 0 is not the default";
+  EXPECT_TRUE(off.solution == long_ramp.solution) << "a ramp starting at H changed the run";
+  EXPECT_FALSE(off.solution == ramp.solution) << "the ramp changed nothing";
+  // The first step is the one a 2-step horizon without refinement plans.
+  EXPECT_TRUE(ramp.solution[1] == short_h.solution[1]);
+  EXPECT_FALSE(ramp.solution[1] == off.solution[1]);
+  // Three ramp steps (H = 2, 4, 8) without the refiner; from then on it runs as before.
+  const auto calls = [](const PlanResult& r) { return r.stats["refiner"]["calls"].get<int64_t>(); };
+  const int64_t steps_ramp = ramp.stats["steps"].get<int64_t>();
+  EXPECT_LE(calls(ramp), steps_ramp - 3);
+  EXPECT_GT(calls(ramp), 0);
+  EXPECT_GE(calls(off), 1);
+}
+
+TEST(FhhfRamp, IsTheSameAcrossThreadCountsAndAcrossResets) {
+  const Instance inst = random_instance(40, 40, 0.1, 200, 9);
+  auto solve_in = [&](int threads) {
+    PlanResult r;
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      auto planner = testing::make_fhhf({{"horizon", "12"}}, 4, "fhhf_plus");
+      Observer obs;
+      const PlanResult first = planner->solve(inst, Budget::seconds(60), obs);
+      r = planner->solve(inst, Budget::seconds(60), obs);  // reset() restarts the ramp
+      EXPECT_TRUE(first.solution == r.solution) << "a second solve differs";
+    });
+    return r;
+  };
+  const PlanResult one = solve_in(1);
+  const PlanResult two = solve_in(2);
+  ASSERT_EQ(one.status, Status::solved) << one.message;
+  EXPECT_FALSE(validate(inst, one.solution));
+  EXPECT_TRUE(one.solution == two.solution) << "the ramp differs between 1 and 2 threads";
 }
 
 TEST(FhhfPlus, DoesNotStallWhereKeepingAgentsHomeDid) {
