@@ -6,6 +6,7 @@
 
 #include "mapfbench/registry.hpp"
 #include "planners/fhhf/conflict_resolver.hpp"
+#include "planners/fhhf/stage_reserve.hpp"
 
 namespace mapfbench::fhhf {
 namespace {
@@ -18,8 +19,13 @@ class FirstThenResolver final : public ConflictResolver {
 
   bool resolve(const StageContext& ctx, std::span<const int> group,
                const kernels::HorizonReservationTable& committed, PathTable& paths) override {
-    return first_->resolve(ctx, group, committed, paths) ||
-           second_->resolve(ctx, group, committed, paths);
+    if (first_->resolve(ctx, group, committed, paths)) return true;
+    // The first may have failed because the step's time is up: then the second is not started
+    // (under a step time limit the failed group goes to the fallback, which must still fit).
+    if (ctx.budget != nullptr && ctx.budget->has_step_time_limit() &&
+        stage_should_stop(*ctx.budget))
+      return false;
+    return second_->resolve(ctx, group, committed, paths);
   }
 
  private:

@@ -7,6 +7,7 @@
 // groups they fail.
 #include <tbb/enumerable_thread_specific.h>
 
+#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "mapfbench/registry.hpp"
 #include "mapfbench/rng.hpp"
 #include "planners/fhhf/conflict_resolver.hpp"
+#include "planners/fhhf/stage_reserve.hpp"
 
 namespace mapfbench::fhhf {
 namespace {
@@ -98,8 +100,14 @@ class LacamResolver final : public ConflictResolver {
     Observer quiet;
     // The node budget decides the result; the step's deadline (when there is one) only cuts the
     // search short, keeping the best window found by then.
+    // It stops the stage reserve before that deadline: the one-step fallback that follows a
+    // failed group must still fit in the step.
     Budget budget = ctx.budget != nullptr ? *ctx.budget : Budget::unlimited();
     budget.with_max_nodes(max_nodes_);
+    if (const auto d = budget.deadline(); d && budget.has_step_time_limit())
+      budget.with_deadline(
+          *d - std::chrono::duration_cast<Clock::duration>(
+                   std::chrono::duration<double, std::milli>(stage_reserve_ms(budget))));
     const PlanResult r = search.run(budget, quiet);
     if (r.status != Status::solved) return false;
     for (int i = 0; i < m; ++i) {

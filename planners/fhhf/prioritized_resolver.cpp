@@ -10,6 +10,7 @@
 #include "mapfbench/registry.hpp"
 #include "planners/fhhf/conflict_resolver.hpp"
 #include "planners/fhhf/individual_planner.hpp"
+#include "planners/fhhf/stage_reserve.hpp"
 
 namespace mapfbench::fhhf {
 namespace {
@@ -31,6 +32,11 @@ class PrioritizedResolver final : public ConflictResolver {
     s.planned.reset(ctx.horizon, group.size());
     const SpaceTimeObstacles obstacles(&committed, &s.planned);
     for (int a : s.order) {
+      // Under a step time limit a large group stops before the stage reserve (a failure: the
+      // step is then the fallback's); one member's search is the most it overruns that by.
+      if (ctx.budget != nullptr && ctx.budget->has_step_time_limit() &&
+          stage_should_stop(*ctx.budget))
+        return false;
       if (!planner_->plan(ctx, a, obstacles, paths.row(a))) return false;
       s.planned.add(a, paths.row(a));
     }

@@ -14,7 +14,8 @@
 // released back on their goals, step after step, in front of the agents they had been released
 // for, until the step limit. The summed window cost of the joint plan never rises.
 // Deterministic: iterations and node caps are counted, the choices come from counter_hash(seed, t,
-// iteration); the deadline only cuts a step short (and is reported).
+// iteration); the deadline only cuts a step short (and is reported), early enough that the
+// step still ends within its time limit (stage_reserve.hpp).
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -25,6 +26,7 @@
 #include "mapfbench/rng.hpp"
 #include "planners/fhhf/plan_refiner.hpp"
 #include "planners/fhhf/spacetime_obstacles.hpp"
+#include "planners/fhhf/stage_reserve.hpp"
 
 namespace mapfbench::fhhf {
 namespace {
@@ -74,8 +76,17 @@ class WindowLns final : public PlanRefiner {
           cost_[size_t(a)] + leave_[size_t(a)] - ctx.dist->get(a, ctx.current[size_t(a)]);
       delayed += delay_[size_t(a)];
     }
+    // Under a step time limit it stops early enough that the step still ends in time: before an
+    // iteration that, as slow as the slowest one so far, would eat into the stage reserve.
+    double slowest_ms = 0;
+    auto it_start = Clock::now();
     for (int it = 0; it < iterations_ && delayed > 0; ++it) {
-      if (budget.expired()) {
+      const auto now = Clock::now();
+      if (it > 0)
+        slowest_ms =
+            std::max(slowest_ms, std::chrono::duration<double, std::milli>(now - it_start).count());
+      it_start = now;
+      if (stage_should_stop(budget, slowest_ms)) {
         ++totals_.deadline_hits;
         break;
       }

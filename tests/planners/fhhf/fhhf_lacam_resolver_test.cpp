@@ -183,6 +183,35 @@ TEST(LacamResolver, StopsAtTheStepDeadlineAndIsDeterministicWithoutOne) {
   EXPECT_FALSE(lacam->resolve(w.ctx, group, w.committed, w.paths));
 }
 
+TEST(StageReserve, ResolversStopTheReserveBeforeAStepDeadline) {
+  // Under a step time limit the stages that can stop early keep a tenth of the limit for what
+  // runs after them (the fallback step). A deadline 2 s away is inside the reserve of a 1000 s
+  // step limit (100 s) and far outside that of a 1 s limit (0.1 s): no timing involved.
+  auto grid = mapfbench::testing::grid_from_rows({"........", "........", "........"});
+  Window w(mapfbench::testing::make_instance(grid, {{0, 1}, {7, 1}}, {{7, 1}, {0, 1}}), 10);
+  const std::vector<int> group = {0, 1};
+  Budget inside = Budget::seconds(2);
+  inside.with_step_time_limit(1e6);
+  Budget outside = Budget::seconds(2);
+  outside.with_step_time_limit(1e3);
+  const Budget no_limit = Budget::seconds(2);  // no step limit: only the deadline itself counts
+  for (const char* name : {"lacam", "prioritized", "first_then"}) {
+    auto resolver = make_resolver(name);
+    w.ctx.budget = &outside;
+    EXPECT_TRUE(resolver->resolve(w.ctx, group, w.committed, w.paths)) << name;
+    EXPECT_TRUE(valid_group_plan(w, group)) << name;
+    w.ctx.budget = &no_limit;
+    EXPECT_TRUE(resolver->resolve(w.ctx, group, w.committed, w.paths)) << name;
+    w.ctx.budget = &inside;
+    // first_then: prioritized stops, and the PIBT resolver after it is not started either.
+    EXPECT_FALSE(resolver->resolve(w.ctx, group, w.committed, w.paths)) << name;
+  }
+  // The PIBT resolver alone has no such stop (bounded by H PIBT steps): first_then's refusal
+  // above is its own.
+  w.ctx.budget = &inside;
+  EXPECT_TRUE(make_resolver("pibt")->resolve(w.ctx, group, w.committed, w.paths));
+}
+
 TEST(LacamResolver, FhhfWithItSolvesValidlyAndTheSameAcrossThreadCounts) {
   const Instance inst = random_instance(32, 32, 0.15, 150, 11);
   const testing::Sets sets = {{"horizon", "10"},

@@ -125,6 +125,32 @@ TEST(WindowLns, AnExpiredDeadlineStopsItAndIsReported) {
   EXPECT_EQ(refiner->stats()["iterations"].get<int64_t>(), 0);
 }
 
+TEST(WindowLns, UnderAStepLimitItStopsTheReserveBeforeTheDeadline) {
+  // A tenth of the step limit is kept for what runs after the refiner: a deadline 2 s away is
+  // inside the reserve of a 1000 s limit, outside that of a 1 s limit (no timing involved).
+  for (const double limit_ms : {1e6, 1e3}) {
+    Window w(random_instance(16, 16, 0.1, 40, 5), 6);
+    for (int a = 0; a < w.inst.num_agents(); ++a)
+      for (auto& c : w.paths.row(a)) c = w.inst.starts[size_t(a)];
+    const int64_t before = window_cost(w.ctx, w.paths);
+    auto refiner = make_refiner("window_lns", {});
+    refiner->begin_run(w.inst.num_agents(), 6);
+    Budget budget = Budget::seconds(2);
+    budget.with_step_time_limit(limit_ms);
+    refiner->refine(w.ctx, w.paths, budget);
+    const auto stats = refiner->stats();
+    if (limit_ms > 1e4) {
+      EXPECT_EQ(window_cost(w.ctx, w.paths), before);
+      EXPECT_EQ(stats["deadline_hits"].get<int64_t>(), 1);
+      EXPECT_EQ(stats["iterations"].get<int64_t>(), 0);
+    } else {
+      EXPECT_LT(window_cost(w.ctx, w.paths), before);
+      EXPECT_EQ(stats["deadline_hits"].get<int64_t>(), 0);
+      EXPECT_GT(stats["iterations"].get<int64_t>(), 0);
+    }
+  }
+}
+
 TEST(FhhfPlus, SolvesRandomInstancesValidlyAndNoWorseThanFhhf) {
   int64_t soc_fhhf = 0, soc_plus = 0;
   for (uint64_t seed : {21u, 22u, 23u}) {
