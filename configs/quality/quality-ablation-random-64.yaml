@@ -2,8 +2,9 @@
 # N = 500:
 # fhhf_plus, then with one of them undone (no refinement, the paper's PIBT resolver, H = 10), the
 # earlier defaults (H = 20, 32 refinement iterations per step), and with the LaCAM group resolver
-# added between prioritized planning and PIBT.
-# Scenarios random-1..3: 3 instances x 7 = 21 runs (fhhf itself: quality-random-64.yaml).
+# added between prioritized planning and PIBT, and without the horizon ramp (every step, the
+# first too, plans 25 steps).
+# Scenarios random-1..3: 3 instances x 8 = 24 runs (fhhf itself: quality-random-64.yaml).
 include: quality-common.yaml
 name: quality-ablation-random-64
 maps: ['${MAPF_BENCH_DIR}/maps/random-64-64-10.map']
@@ -26,6 +27,9 @@ planners:
   - planner: fhhf_plus
     label: 'fhhf_plus-iter32'
     params: {refiner.iterations: 32}
+  - planner: fhhf_plus
+    label: 'fhhf_plus-no_ramp'
+    params: {ramp_horizon: 0}
   - planner: fhhf_plus
     label: 'fhhf_plus-lacam_resolver'
     params: {resolver.second: first_then, resolver.second.first: lacam,
