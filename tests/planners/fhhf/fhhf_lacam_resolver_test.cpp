@@ -206,10 +206,14 @@ TEST(StageReserve, ResolversStopTheReserveBeforeAStepDeadline) {
     // first_then: prioritized stops, and the PIBT resolver after it is not started either.
     EXPECT_FALSE(resolver->resolve(w.ctx, group, w.committed, w.paths)) << name;
   }
-  // The PIBT resolver alone has no such stop (bounded by H PIBT steps): first_then's refusal
-  // above is its own.
+  // The PIBT resolver has a stop of its own, earlier (a quarter of the limit left, for giant
+  // groups at 10,000 agents): it refuses inside that margin and plans outside it.
+  auto pibt = make_resolver("pibt");
   w.ctx.budget = &inside;
-  EXPECT_TRUE(make_resolver("pibt")->resolve(w.ctx, group, w.committed, w.paths));
+  EXPECT_FALSE(pibt->resolve(w.ctx, group, w.committed, w.paths));
+  w.ctx.budget = &outside;
+  EXPECT_TRUE(pibt->resolve(w.ctx, group, w.committed, w.paths));
+  EXPECT_TRUE(valid_group_plan(w, group));
 }
 
 TEST(LacamResolver, FhhfWithItSolvesValidlyAndTheSameAcrossThreadCounts) {
