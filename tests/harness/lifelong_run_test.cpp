@@ -5,9 +5,11 @@
 #include "mapfbench/harness/lifelong_run.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <string>
 #include <thread>
 
 #include "mapfbench/error.hpp"
@@ -96,7 +98,8 @@ namespace {
 
 std::string write_random_map() {
   static const std::string path = [] {
-    const std::string p = ::testing::TempDir() + "/lifelong-random-16-16.map";
+    const std::string p =
+        ::testing::TempDir() + "/lifelong-random-16-16-" + std::to_string(::getpid()) + ".map";
     generate_random_map(16, 16, 0.15, 2).save(p);
     return p;
   }();

@@ -1,6 +1,9 @@
 // The windowed (RHCR-style) baseline: its parameter check, valid offline and lifelong runs, and
 // what its statistics say about replanning.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <string>
 
 #include "mapfbench/error.hpp"
 #include "mapfbench/harness/generators.hpp"
@@ -40,7 +43,8 @@ TEST(Windowed, SolvesAnOfflineInstance) {
 }
 
 TEST(Windowed, ReplansEveryFewStepsInALifelongRun) {
-  const std::string map = ::testing::TempDir() + "/windowed-random-20-20.map";
+  const std::string map =
+      ::testing::TempDir() + "/windowed-random-20-20-" + std::to_string(::getpid()) + ".map";
   generate_random_map(20, 20, 0.1, 3).save(map);
   for (int every : {1, 4}) {
     RunSpec spec;
