@@ -107,6 +107,10 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
   refiner_ = make_component<PlanRefiner>(
       params, ctx, "none",
       "after stage 5: refinement of the joint H-step plan in the step's budget");
+  guide_ = make_component<PlanGuide>(
+      params, ctx, "none",
+      "before stage 1: a plan past the horizon whose next H steps, when it has one, are the "
+      "step's window (stages 1-5 skipped)");
 }
 
 Capabilities FhhfPlanner::capabilities() const {
@@ -147,6 +151,7 @@ void FhhfPlanner::reset(const Instance& instance) {
   individual_->begin_run(n, horizon_);
   replanner_->begin_run(n, horizon_);
   refiner_->begin_run(n, full_horizon_);  // it runs only at the full horizon
+  guide_->begin_run(instance);
 }
 
 int FhhfPlanner::ramp_step_horizon(int t) const {
@@ -213,7 +218,16 @@ const Config& FhhfPlanner::step(const Budget& budget) {
   if (!watched) return finish_step(t0, ms, kLate);
   if (dense_skip_ > 0) return finish_step(t0, ms, kDenseSkip);
   StageContext ctx = context();
-  ctx.budget = &budget;  // a resolver's search stops at the step's deadline
+  ctx.budget = &budget;             // a resolver's search stops at the step's deadline
+  if (follow_guide(ctx, budget)) {  // the guide's window replaces stages ① to ⑤
+    ms[kIndividual] = ms_since(t0);
+    refine_plans(ctx, budget);
+    ms[kRefine] = ms_since(t0);
+    execute_first_step(false);  // ⑥
+    ms[kMerge] = ms_since(t0);
+    record_stage_times(ms);
+    return current_;
+  }
   const bool planned = plan_individually(ctx, budget);  // ①
   ms[kIndividual] = ms_since(t0);
   if (!planned || late(budget)) return finish_step(t0, ms, kLate);
@@ -419,6 +433,15 @@ void FhhfPlanner::refine_plans(const StageContext& ctx, const Budget& budget) {
   if (horizon_ < full_horizon_) return;  // the ramp's short first steps: their cost is TNBE
   if (std::all_of(committed_.begin(), committed_.end(), [](uint8_t c) { return c != 0; }))
     refiner_->refine(ctx, paths_, budget);
+}
+
+// Before ①, not in the paper: a guide's window (conflict-free, from C_t) stands for the plans of
+// stages ① to ⑤, every agent committed. Only at the full horizon (the ramp's steps are TNBE's).
+bool FhhfPlanner::follow_guide(const StageContext& ctx, const Budget& budget) {
+  if (horizon_ < full_horizon_ || !guide_->window(ctx, paths_, budget)) return false;
+  std::fill(committed_.begin(), committed_.end(), uint8_t{1});
+  ++totals_.guided_steps;
+  return true;
 }
 
 // ⑥ Merge and execute the first step only.
@@ -691,6 +714,8 @@ Json FhhfPlanner::stats() const {
   j["stage_ms_mean"] = stage_mean;
   j["stage_ms_max"] = stage_max;
   j["refiner"] = refiner_->stats();
+  j["guided_steps"] = totals_.guided_steps;
+  j["guide"] = guide_->stats();
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;
   j["distance_landmarks"] = dist_ ? dist_->num_landmarks() : 0;
   j["distance_bfs_agents"] = dist_ ? dist_->bfs_searches() : 0;

@@ -22,6 +22,7 @@
 #include "planners/fhhf/distance_oracle.hpp"
 #include "planners/fhhf/grouper.hpp"
 #include "planners/fhhf/individual_planner.hpp"
+#include "planners/fhhf/plan_guide.hpp"
 #include "planners/fhhf/plan_refiner.hpp"
 
 namespace mapfbench::fhhf {
@@ -59,6 +60,7 @@ class FhhfPlanner final : public OnlinePlanner {
   bool resolve_groups(const StageContext& ctx, const Budget& budget);           // ④
   bool relieve_congestion(const StageContext& ctx, const Budget& budget);       // ⑤
   void refine_plans(const StageContext& ctx, const Budget& budget);  // after ⑤ (not the paper's)
+  bool follow_guide(const StageContext& ctx, const Budget& budget);  // before ① (not the paper's)
   void execute_first_step(bool fallback);                            // ⑥
   const Config& finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms, Shortcut why);
   bool late(const Budget& budget) const;
@@ -104,6 +106,7 @@ class FhhfPlanner final : public OnlinePlanner {
   std::unique_ptr<ConflictResolver> resolver_;
   std::unique_ptr<CongestionModule> congestion_;
   std::unique_ptr<PlanRefiner> refiner_;  // `none` in the paper's configuration
+  std::unique_ptr<PlanGuide> guide_;      // `none` in the paper's configuration
 
   // Run state, between reset() and the end of the run.
   std::shared_ptr<const Grid> grid_;
@@ -171,6 +174,7 @@ class FhhfPlanner final : public OnlinePlanner {
     int64_t dense_skipped = 0;        // steps after them without stages (dense_recheck)
     int64_t deadline_fallbacks = 0;   // steps cut short by the per-step time limit (late())
     int64_t fallback_estimates = 0;   // fallback distances estimated to end a step in time
+    int64_t guided_steps = 0;         // steps whose window the guide gave (stages ①-⑤ skipped)
     std::array<double, kNumStages> stage_ms{};
     std::array<double, kNumStages> stage_ms_max{};
   } totals_;
