@@ -220,9 +220,8 @@ const Config& FhhfPlanner::step(const Budget& budget) {
   StageContext ctx = context();
   ctx.budget = &budget;             // a resolver's search stops at the step's deadline
   if (follow_guide(ctx, budget)) {  // the guide's window replaces stages ① to ⑤
+    // Its own LNS refines it past the window; the window refiner would move it off the guide.
     ms[kIndividual] = ms_since(t0);
-    refine_plans(ctx, budget);
-    ms[kRefine] = ms_since(t0);
     execute_first_step(false);  // ⑥
     ms[kMerge] = ms_since(t0);
     record_stage_times(ms);

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The quality tables of docs/quality.md from sweep results (configs/quality/): per map and N,
 each planner's success, medians of SOC/LB, TNBE, total time and step p99, then the paired
-figures: fhhf_plus minus its matched lacam_star in SOC/LB, and fhhf_plus's TNBE over lacam's first
-solution, per instance, medians.
+figures: fhhf_plus (and each fhhf_plus-... variant a lacam_star run was matched to) minus its
+matched lacam_star in SOC/LB, and its TNBE over lacam's first solution, per instance, medians.
 
 Usage: planners/fhhf/scripts/quality_table.py DIR [DIR...]   (each holding results.jsonl)
 """
@@ -48,22 +48,29 @@ def main(dirs):
                   f"{fmt(med([r['tnbe_ms'] for r in g]), 0)} | "
                   f"{fmt(med([r['total_ms'] for r in g]), 0)} | "
                   f"{fmt(med([r['step_ms_p99'] for r in g]), 1)} |")
-        plus = {r["run_id"]: r for r in rs if r["label"] == "fhhf_plus"}
-        diffs, tnbe = [], []
-        for r in rs:
-            p = plus.get(r.get("matched_run_id"))
-            if r["label"] == "lacam_star" and p and ratio(p) and ratio(r):
-                diffs.append(ratio(p) - ratio(r))
-        lacam = {r["scen"]: r for r in rs if r["label"] == "lacam" and r["success"]}
-        for p in plus.values():
-            q = lacam.get(p["scen"])
-            if q and p["tnbe_ms"] is not None and q["tnbe_ms"]:
-                tnbe.append(p["tnbe_ms"] / q["tnbe_ms"])
-        print(f"\nfhhf_plus − lacam_star (matched), SOC/LB, per instance: median "
-              f"{fmt(med(diffs))} over {len(diffs)} pairs"
-              f" ({', '.join(fmt(x) for x in diffs)}); fhhf_plus TNBE / lacam TNBE: median "
-              f"{fmt(med(tnbe), 2)} over {len(tnbe)}.")
-
+        # Every fhhf_plus variant (label fhhf_plus or fhhf_plus-...) that a lacam_star run was
+        # matched to gets its own paired line.
+        runs = {r["run_id"]: r for r in rs if r["label"].startswith("fhhf_plus")}
+        for name in sorted({r["label"] for r in runs.values()}):
+            plus = {k: r for k, r in runs.items() if r["label"] == name}
+            diffs, tnbe = [], []
+            for r in rs:
+                p = plus.get(r.get("matched_run_id"))
+                if r["label"] == "lacam_star" and p and ratio(p) and ratio(r):
+                    diffs.append(ratio(p) - ratio(r))
+            lacam = {r["scen"]: r for r in rs if r["label"] == "lacam" and r["success"]}
+            for p in plus.values():
+                q = lacam.get(p["scen"])
+                if q and p["tnbe_ms"] is not None and q["tnbe_ms"]:
+                    tnbe.append(p["tnbe_ms"] / q["tnbe_ms"])
+            if not diffs and name != "fhhf_plus":
+                continue
+            line = (f"\n{name} − lacam_star (matched), SOC/LB, per instance: median "
+                    f"{fmt(med(diffs))} over {len(diffs)} pairs"
+                    f" ({', '.join(fmt(x) for x in diffs)})")
+            if tnbe:
+                line += f"; {name} TNBE / lacam TNBE: median {fmt(med(tnbe), 2)} over {len(tnbe)}"
+            print(line + ".")
 
 if __name__ == "__main__":
     if len(sys.argv) < 2:
