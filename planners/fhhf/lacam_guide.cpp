@@ -226,6 +226,9 @@ MAPFBENCH_REGISTER(PlanGuide, LacamGuide, "lacam",
 // insertion, LNS refinement inside the search). Scatter's paths are built in at most 16 passes
 // (and half the time left: only the safety net cuts them) and carry most of the gain: on
 // random-32-32-10, N = 300, random-1, the guide's first plan costs 7131 with them, 8613 without.
+// Its LNS re-plans subsets of at most 8 agents (lacam_star: 30): the search's node budget counts
+// a subset as one node, and on ht_chantry (N = 746) subsets of 30 along long crowded paths took
+// more than a minute in one step; with 8 the guide on random-32-32-10 stays as good.
 MAPFBENCH_REGISTER(PlanGuide, LacamGuide, "lacam_star",
                    "as `lacam`, the guide found by anytime LaCAM* (lacam_star's options) within "
                    "the node budget",

@@ -39,7 +39,7 @@ const std::map<std::string, size_t> kRuns = {
     {"quality/quality-ht_chantry.yaml", 20},
     {"quality/quality-ablation-warehouse.yaml", 27},
     {"quality/quality-ablation-random-64.yaml", 27},
-    {"quality/quality-guide.yaml", 50},
+    {"quality/quality-guide.yaml", 60},
     {"suite/movingai-all.yaml", 3600},
     // LORR_DIR is the tests' own tiny problem folder here (one problem).
     {"lifelong/lorr.yaml", 4},
