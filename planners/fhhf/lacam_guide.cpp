@@ -233,7 +233,7 @@ MAPFBENCH_REGISTER(PlanGuide, LacamGuide, "lacam_star",
                    "as `lacam`, the guide found by anytime LaCAM* (lacam_star's options) within "
                    "the node budget",
                    {"anytime", "true"}, {"scatter", "true"}, {"pibt_runs", "10"},
-                   {"random_insert_prob", "0.01"}, {"refine", "true"},
+                   {"random_insert_prob", "0.01"}, {"refine", "true"}, {"refine_max_subset", "8"},
                    {"priority_divisor", "10000"})
 
 }  // namespace mapfbench::fhhf
