@@ -17,6 +17,9 @@ namespace mapfbench {
 DistanceTable::DistanceTable(const Grid& grid, std::span<const int32_t> goals)
     : grid_(&grid),
       compact_(grid.num_passable() < int32_t(kUnreachable16)),
+      index_(double(grid.num_passable()) <= kIndexedShare * double(grid.size())
+                 ? grid.passable_index_data()
+                 : nullptr),
       goals_(goals.begin(), goals.end()),
       tables_(goals.size()) {}
 
@@ -39,14 +42,15 @@ void* allocate(size_t bytes, size_t alignment) {
 
 void DistanceTable::start(Table& t, int agent, void* storage) {
   const int32_t g = goals_[size_t(agent)];
+  const auto k = size_t(entry(g));
   if (compact_) {
     t.dist16 = static_cast<uint16_t*>(storage);
-    std::memset(t.dist16, 0xFF, size_t(grid_->size()) * sizeof(uint16_t));  // kUnknown16
-    t.dist16[size_t(g)] = 0;
+    std::memset(t.dist16, 0xFF, entries() * sizeof(uint16_t));  // kUnknown16
+    t.dist16[k] = 0;
   } else {
     t.dist32 = static_cast<int32_t*>(storage);
-    std::memset(t.dist32, 0xFF, size_t(grid_->size()) * sizeof(int32_t));  // kUnknown == -1
-    t.dist32[size_t(g)] = 0;
+    std::memset(t.dist32, 0xFF, entries() * sizeof(int32_t));  // kUnknown == -1
+    t.dist32[k] = 0;
   }
   if (t.queue.size() < size_t(grid_->num_passable())) t.queue.resize(size_t(grid_->num_passable()));
   t.queue[0] = g;
@@ -58,25 +62,30 @@ void DistanceTable::start(Table& t, int agent, void* storage) {
 void DistanceTable::init(int agent) {
   Table& t = tables_[size_t(agent)];
   // Allocated on the first query, so agents never queried cost nothing.
-  t.own.reset(allocate(size_t(grid_->size()) * entry_bytes(), 64));
+  t.own.reset(allocate(entries() * entry_bytes(), 64));
   start(t, agent, t.own.get());
 }
 
-template <class D>
+template <class D, bool kIndexed>
 void DistanceTable::expand(D* dist, Table& t, int32_t target, D unknown) {
   // Unit weights: a cell's distance is final when it is pushed. Expand frontier cells until
   // the target has one (target < 0: until the frontier is empty). Every cell is pushed at most
   // once, so the queue (sized to the passable cells) never overflows; the loop keeps its state
-  // in locals so the hot path is loads and stores only.
+  // in locals so the hot path is loads and stores only. The queue holds cells; `at` is where a
+  // cell's entry is (itself, or its passable index).
+  const int32_t* ix = index_;
+  auto at = [ix](int32_t c) { return kIndexed ? size_t(ix[size_t(c)]) : size_t(c); };
   int32_t* q = t.queue.data();
   size_t head = t.head, tail = t.tail;
+  const size_t target_at = target >= 0 ? at(target) : 0;
   while (head < tail) {
-    if (target >= 0 && dist[size_t(target)] != unknown) break;
+    if (target >= 0 && dist[target_at] != unknown) break;
     const int32_t u = q[head++];
-    const D du1 = D(dist[size_t(u)] + 1);
+    const D du1 = D(dist[at(u)] + 1);
     for (int32_t v : grid_->neighbors(u)) {
-      if (dist[size_t(v)] == unknown) {
-        dist[size_t(v)] = du1;
+      D& dv = dist[at(v)];
+      if (dv == unknown) {
+        dv = du1;
         q[tail++] = v;
       }
     }
@@ -87,12 +96,23 @@ void DistanceTable::expand(D* dist, Table& t, int32_t target, D unknown) {
   if (head == tail) {
     t.complete = true;
     // Unknown now means unreachable (the caller frees the queue).
-    // Only maps with several components have passable cells left unknown.
+    // Only maps with several components have passable cells left unknown; an indexed table
+    // holds passable cells only, a direct one blocked cells too (never queried past get()).
     if constexpr (sizeof(D) == 2)
-      if (t.settled < int64_t(grid_->num_passable()))
-        for (int32_t c = 0; c < grid_->size(); ++c)
-          if (dist[size_t(c)] == unknown) dist[size_t(c)] = kUnreachable16;
+      if (t.settled < int64_t(grid_->num_passable())) {
+        const size_t n = entries();
+        for (size_t c = 0; c < n; ++c)
+          if (dist[c] == unknown) dist[c] = kUnreachable16;
+      }
   }
+}
+
+template <class D>
+void DistanceTable::expand(D* dist, Table& t, int32_t target, D unknown) {
+  if (index_ != nullptr)
+    expand<D, true>(dist, t, target, unknown);
+  else
+    expand<D, false>(dist, t, target, unknown);
 }
 
 int32_t DistanceTable::expand_until(int agent, int32_t cell) {
@@ -106,11 +126,12 @@ int32_t DistanceTable::expand_until(int agent, int32_t cell) {
       expand(t.dist32, t, cell, kUnknown);
     if (t.complete) std::vector<int32_t>().swap(t.queue);
   }
+  const auto k = size_t(entry(cell));
   if (compact_) {
-    const uint16_t d = t.dist16[size_t(cell)];
+    const uint16_t d = t.dist16[k];
     return d >= kUnreachable16 ? kInf : int32_t(d);
   }
-  const int32_t d = t.dist32[size_t(cell)];
+  const int32_t d = t.dist32[k];
   return d == kUnknown ? kInf : d;  // still unknown after the BFS ran out: unreachable
 }
 
@@ -133,7 +154,7 @@ void DistanceTable::complete_all() {
 
 void DistanceTable::complete_all(const std::function<bool()>& stop) {
   // Tables nobody started get slices of one arena (see Table).
-  const size_t stride = (size_t(grid_->size()) * entry_bytes() + 63) / 64 * 64;
+  const size_t stride = (entries() * entry_bytes() + 63) / 64 * 64;
   std::vector<int> fresh;
   for (int a = 0; a < num_agents(); ++a)
     if (tables_[size_t(a)].dist16 == nullptr && tables_[size_t(a)].dist32 == nullptr)

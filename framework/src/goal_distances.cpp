@@ -12,12 +12,9 @@ namespace mapfbench {
 GoalDistances::GoalDistances(const Grid& grid, std::span<const int32_t> goals, size_t cache_bytes)
     : grid_(&grid),
       compact_(grid.num_passable() < int32_t(kUnknown16)),
-      index_(size_t(grid.size()), -1),
+      index_(grid.passable_index_data()),
       slot_(goals.size(), kNone),
       slot_of_goal_(size_t(grid.size()), kNone) {
-  int32_t k = 0;
-  for (int32_t c = 0; c < grid.size(); ++c)
-    if (grid.passable(c)) index_[size_t(c)] = k++;
   const size_t table_bytes =
       std::max<size_t>(1, size_t(grid.num_passable()) * (compact_ ? sizeof(uint16_t) : 4));
   idle_cap_ = std::max<size_t>(16, cache_bytes / table_bytes);

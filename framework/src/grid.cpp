@@ -53,11 +53,12 @@ Grid::Grid(int width, int height, std::vector<uint8_t> cells, std::string name)
                 " does not match its " + std::to_string(passable_.size()) + " cells");
   const int32_t n = size();
   offsets_.assign(size_t(n) + 1, 0);
+  passable_index_.assign(size_t(n), -1);
   adjacency_.reserve(size_t(n) * 4);
   for (int32_t c = 0; c < n; ++c) {
     offsets_[size_t(c)] = int32_t(adjacency_.size());
     if (!passable(c)) continue;
-    ++num_passable_;
+    passable_index_[size_t(c)] = num_passable_++;
     const int cx = x(c), cy = y(c);
     // Fixed order (up, left, right, down) so every tie-break downstream is reproducible.
     const int dx[4] = {0, -1, 1, 0};

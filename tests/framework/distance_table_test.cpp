@@ -101,5 +101,59 @@ TEST(DistanceTable, LazyAndCompleteAgreeOnAGeneratedMap) {
   for (size_t a = 0; a < goals.size(); ++a) EXPECT_EQ(mismatches[a], 0) << "agent " << a;
 }
 
+// Plain BFS from `goal`, written independently of DistanceTable (the reference).
+std::vector<int32_t> reference_bfs(const Grid& g, int32_t goal) {
+  std::vector<int32_t> d(size_t(g.size()), DistanceTable::kInf);
+  std::vector<int32_t> queue = {goal};
+  d[size_t(goal)] = 0;
+  for (size_t h = 0; h < queue.size(); ++h)
+    for (int32_t v : g.neighbors(queue[h]))
+      if (d[size_t(v)] == DistanceTable::kInf) {
+        d[size_t(v)] = d[size_t(queue[h])] + 1;
+        queue.push_back(v);
+      }
+  return d;
+}
+
+TEST(DistanceTable, SparseMapsIndexTheirTablesByPassableCellAndStayExact) {
+  // Mostly wall (as orz900d, where a tenth of the cells pass), with a walled-off pocket at the
+  // right: the tables hold passable cells only, blocked and unreachable cells are kInf.
+  auto g = testing::grid_from_rows(
+      {"@@@@@@@@@@", "@......@.@", "@.@@@@.@.@", "@......@@@", "@@@@@@@@@@"});
+  ASSERT_LT(g->num_passable() * 4, g->size() * 3);
+  const std::vector<int32_t> goals = {g->id(1, 1), g->id(6, 3), g->id(8, 1)};
+  DistanceTable lazy(*g, goals), full(*g, goals);
+  EXPECT_TRUE(lazy.indexed());
+  full.complete_all();
+  for (int a = 0; a < 3; ++a) {
+    const auto want = reference_bfs(*g, goals[size_t(a)]);
+    for (int32_t c = 0; c < g->size(); ++c) {
+      EXPECT_EQ(lazy.get(a, c), want[size_t(c)]) << "agent " << a << " cell " << c;
+      EXPECT_EQ(full.get(a, c), want[size_t(c)]) << "agent " << a << " cell " << c;
+    }
+  }
+  EXPECT_EQ(lazy.get(0, g->id(6, 1)), 5);
+  EXPECT_EQ(lazy.get(0, g->id(8, 2)), DistanceTable::kInf);  // the pocket
+  EXPECT_EQ(lazy.get(0, g->id(0, 0)), DistanceTable::kInf);  // a wall
+  // A dense map keeps one entry per cell.
+  EXPECT_FALSE(DistanceTable(*testing::grid_from_rows(kRing), {}).indexed());
+}
+
+TEST(DistanceTable, SparseGeneratedMapAgreesWithTheReference) {
+  const Grid g = generate_random_map(60, 40, 0.45, 3);
+  std::vector<int32_t> goals;
+  for (int32_t c = 0; c < g.size() && goals.size() < 12; c += 53)
+    if (g.passable(c)) goals.push_back(c);
+  DistanceTable lazy(g, goals);
+  ASSERT_TRUE(lazy.indexed());
+  for (size_t a = 0; a < goals.size(); ++a) {
+    const auto want = reference_bfs(g, goals[a]);
+    int mismatches = 0;
+    for (int32_t c = g.size() - 1; c >= 0; --c)
+      mismatches += lazy.get(int(a), c) != want[size_t(c)];
+    EXPECT_EQ(mismatches, 0) << "agent " << a;
+  }
+}
+
 }  // namespace
 }  // namespace mapfbench

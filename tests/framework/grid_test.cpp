@@ -39,6 +39,15 @@ TEST(Grid, ParsesCorridorWithNeighbours) {
   EXPECT_FALSE(g.adjacent(g.id(0, 1), g.id(2, 1)));
 }
 
+TEST(Grid, PassableIndexNumbersThePassableCellsInOrder) {
+  auto g = testing::grid_from_rows({"@.@", "..@"});
+  EXPECT_EQ(g->passable_index(g->id(0, 0)), -1);
+  EXPECT_EQ(g->passable_index(g->id(1, 0)), 0);
+  EXPECT_EQ(g->passable_index(g->id(0, 1)), 1);
+  EXPECT_EQ(g->passable_index(g->id(1, 1)), 2);
+  EXPECT_EQ(g->passable_index(g->id(2, 1)), -1);
+}
+
 TEST(Grid, WriteThenParseRoundTrips) {
   Grid g = Grid::load(testing::data_path("corridor.map"));
   std::stringstream ss;

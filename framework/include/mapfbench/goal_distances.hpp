@@ -87,7 +87,7 @@ class GoalDistances final : public Distances {
 
   const Grid* grid_;
   bool compact_;
-  std::vector<int32_t> index_;         // cell -> passable index (-1 when blocked)
+  const int32_t* index_;               // cell -> passable index (-1 when blocked): the grid's
   std::vector<int32_t> slot_;          // agent -> table
   std::vector<int32_t> slot_of_goal_;  // cell -> table of that goal, or kNone
   std::vector<Table> tables_;

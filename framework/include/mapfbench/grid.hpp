@@ -40,6 +40,10 @@ class Grid {
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
   bool passable(int32_t cell) const { return passable_[static_cast<size_t>(cell)] != 0; }
   int32_t num_passable() const { return num_passable_; }
+  // Dense numbering of the passable cells, 0 .. num_passable() - 1 in cell order (-1 for a
+  // blocked cell): per-cell tables of sparse maps index by it (orz900d: 10 % of its cells pass).
+  int32_t passable_index(int32_t cell) const { return passable_index_[static_cast<size_t>(cell)]; }
+  const int32_t* passable_index_data() const { return passable_index_.data(); }
 
   // Passable 4-neighbours of `cell` (order: up, left, right, down, skipping blocked ones).
   std::span<const int32_t> neighbors(int32_t cell) const {
@@ -60,6 +64,7 @@ class Grid {
   std::vector<int32_t> offsets_;
   std::vector<int32_t> adjacency_;
   std::vector<int32_t> component_;
+  std::vector<int32_t> passable_index_;
   int32_t num_passable_ = 0;
   int32_t largest_component_ = -1;
 };
