@@ -33,6 +33,8 @@ constexpr int kLocalBudget = 96;
 // Landmarks are kept only when the true distances from them exceed Manhattan by more than this
 // factor on average (1.0: empty maps and warehouses; 1.05: Berlin_1_256; 4: mazes).
 constexpr double kLandmarkGain = 1.02;
+// Landmarks whose gain decides whether the rest are built at all (see build_landmarks).
+constexpr int kLandmarkProbe = 1;
 constexpr uint64_t kCellMask = (uint64_t(1) << kCellBits) - 1;
 constexpr uint64_t kGMask = (uint64_t(1) << kGBits) - 1;
 uint64_t pack(int32_t f, int32_t g, int32_t cell) {
@@ -98,10 +100,18 @@ struct LocalScratch {
 };
 thread_local LocalScratch local_scratch;
 
-// `count` elements of T, untouched, in `owner`, aligned to and advised onto huge pages.
+constexpr size_t kHuge = size_t(2) << 20;
+
+// `count` elements of T, untouched, in `owner`, aligned to and advised onto huge pages when
+// they fill at least one. A smaller array stays on ordinary pages: advised, its first touch
+// would fault in (and zero) a whole 2 MiB page, tens of microseconds for a few KiB on the
+// smallest maps (and three madvise calls per run).
 template <class T>
 T* huge_array(std::unique_ptr<T[]>& owner, size_t count) {
-  constexpr size_t kHuge = size_t(2) << 20;
+  if (count * sizeof(T) < kHuge) {
+    owner = std::make_unique_for_overwrite<T[]>(std::max<size_t>(count, 1));
+    return owner.get();
+  }
   const size_t bytes = count * sizeof(T) + kHuge;
   owner = std::make_unique_for_overwrite<T[]>(bytes / sizeof(T) + 1);
   const uintptr_t raw = reinterpret_cast<uintptr_t>(owner.get());
@@ -120,25 +130,23 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   if (uint64_t(grid.size()) > kCellMask) throw Error("fhhf distance oracle: map too large");
   x_.resize(size_t(grid.size()));
   y_.resize(size_t(grid.size()));
-  // Untouched until an agent's first query (make_unique_for_overwrite leaves it uninitialized).
-  constexpr size_t kHuge = size_t(2) << 20;
   // First table size: a first query explores a band around a path of up to width + height
   // cells, so 8 (w + h) slots (half load) fit it without growing; clamped to [512, 4096].
   initial_slots_ = 512;
   while (initial_slots_ < 8 * size_t(grid.width() + grid.height()) && initial_slots_ < 4096)
     initial_slots_ *= 2;
-  const size_t bytes = goals.size() * initial_slots_ * sizeof(Slot) + kHuge;
-  slab_ = std::make_unique_for_overwrite<Slot[]>(bytes / sizeof(Slot));
-  const uintptr_t raw = reinterpret_cast<uintptr_t>(slab_.get());
-  const uintptr_t aligned = (raw + kHuge - 1) & ~(uintptr_t(kHuge) - 1);
-  slab_base_ = reinterpret_cast<Slot*>(aligned);
-#ifdef MADV_HUGEPAGE
-  madvise(reinterpret_cast<void*>(aligned), bytes - kHuge, MADV_HUGEPAGE);
-#endif
   for (int32_t c = 0; c < grid.size(); ++c) {
     x_[size_t(c)] = grid.x(c);
     y_[size_t(c)] = grid.y(c);
   }
+  const size_t w1 = size_t(grid.width()) + 1;
+  blocked_sum_.assign(w1 * (size_t(grid.height()) + 1), 0);
+  for (int32_t y = 0; y < grid.height(); ++y)
+    for (int32_t x = 0, row = 0; x < grid.width(); ++x) {
+      row += grid.passable(grid.id(x, y)) ? 0 : 1;
+      blocked_sum_[size_t(y + 1) * w1 + size_t(x + 1)] =
+          blocked_sum_[size_t(y) * w1 + size_t(x + 1)] + row;
+    }
   // The BFS mode's index of the passable cells, where every agent's table would fit.
   int32_t passable = 0;
   for (int32_t c = 0; c < grid.size(); ++c) passable += grid.passable(c) ? 1 : 0;
@@ -147,7 +155,12 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   // Where every search is a BFS the heuristic only serves the fallback's estimates under a
   // step time limit: Manhattan does, and the landmarks' BFS (a tenth of the first step on the
   // smallest maps) is skipped.
-  if (!bfs_only) build_landmarks(landmarks);
+  // The reverse A*'s first tables, untouched until an agent's first query; none where every
+  // search is a BFS (init() then gives a table of its own, e.g. a test forcing the A*).
+  if (!bfs_only) {
+    build_landmarks(landmarks);
+    slab_base_ = huge_array(slab_, goals.size() * initial_slots_);
+  }
   if (size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes) {
     passable_index_.assign(size_t(grid.size()), -1);
     for (int32_t c = 0; c < grid.size(); ++c)
@@ -227,6 +240,12 @@ void DistanceOracle::build_landmarks(int wanted) {
           uint16_t(std::min<int32_t>(d, kFar - 1));
       nearest[size_t(c)] = std::min(nearest[size_t(c)], d);
     }
+    // Decided on the first landmarks already: where they cannot tighten Manhattan the rest
+    // would not either (each is a map-sized BFS, milliseconds on a 55,000-cell warehouse).
+    // Distances are exact with or without landmarks, so this decides speed, never a solution.
+    if (k + 1 == kLandmarkProbe && k + 1 < wanted &&
+        double(sum_dist) <= kLandmarkGain * double(sum_manhattan))
+      break;
     int32_t best = -1;
     for (int32_t c : queue)
       if (best < 0 || nearest[size_t(c)] > nearest[size_t(best)] ||
@@ -243,8 +262,13 @@ void DistanceOracle::build_landmarks(int wanted) {
 }
 
 void DistanceOracle::init(int agent, Search& s, int32_t goal) {
-  s.table = slab_base_ + size_t(agent) * initial_slots_;
-  std::fill(s.table, s.table + initial_slots_, Slot{-1, 0});
+  if (slab_base_ != nullptr) {
+    s.table = slab_base_ + size_t(agent) * initial_slots_;
+    std::fill(s.table, s.table + initial_slots_, Slot{-1, 0});
+  } else {
+    s.owned.assign(initial_slots_, Slot{-1, 0});
+    s.table = s.owned.data();
+  }
   s.mask = uint32_t(initial_slots_ - 1);
   s.used = 0;
   s.open.reserve(256);
@@ -414,7 +438,8 @@ int32_t DistanceOracle::local_search(Search& s, int32_t cell) {
 
 int32_t DistanceOracle::peek(int agent, int32_t cell) const {
   const Search& s = searches_[size_t(agent)];
-  return s.table == nullptr && s.bfs == nullptr ? -1 : known(s, cell);
+  const int32_t k = s.table == nullptr && s.bfs == nullptr ? -1 : known(s, cell);
+  return k >= 0 ? k : free_box(cell, goals_[size_t(agent)]);
 }
 
 void DistanceOracle::retarget(Search& s, int32_t target) {
@@ -434,6 +459,8 @@ int32_t DistanceOracle::get(int agent, int32_t cell) {
   Search& s = searches_[size_t(agent)];
   if (s.bfs != nullptr) return bfs_get(agent, s, cell);
   if (s.table == nullptr) {
+    // Not searched yet: a query with a free rectangle to the goal needs no search (empty maps).
+    if (const int32_t d = free_box(cell, goals_[size_t(agent)]); d >= 0) return d;
     if (bfs_first_ && !s.no_bfs) {
       init_bfs(s, goals_[size_t(agent)], bit_bfs_ ? agent : -1);
       return bfs_get(agent, s, cell);
@@ -442,6 +469,7 @@ int32_t DistanceOracle::get(int agent, int32_t cell) {
   }
   if (const int32_t d = known_and_mark(s, cell); d >= 0) return d;
   if (s.exhausted) return kInf;
+  if (const int32_t d = free_box(cell, s.goal); d >= 0) return d;
   if (s.first_cost < 0 && s.expanded > 0) s.first_cost = s.expanded;  // at its second query
   if (bfs_allowed_ && !s.no_bfs &&
       s.expanded + s.local_expanded - std::max<int64_t>(0, s.first_cost) >= bfs_switch_) {

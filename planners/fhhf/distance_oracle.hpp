@@ -37,6 +37,7 @@
 // agent).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
@@ -182,6 +183,20 @@ class DistanceOracle final : public Distances {
   int32_t manhattan(int32_t a, int32_t b) const {
     return std::abs(x_[size_t(a)] - x_[size_t(b)]) + std::abs(y_[size_t(a)] - y_[size_t(b)]);
   }
+  // Manhattan when the rectangle spanned by a and b has no blocked cell (a monotone path runs
+  // inside it, so the distance is exact), else -1: no search at all for such a query (on an
+  // empty map, none for any). Four reads of the blocked-cell prefix sums.
+  int32_t free_box(int32_t a, int32_t b) const {
+    const int32_t x0 = std::min(x_[size_t(a)], x_[size_t(b)]);
+    const int32_t x1 = std::max(x_[size_t(a)], x_[size_t(b)]) + 1;
+    const int32_t y0 = std::min(y_[size_t(a)], y_[size_t(b)]);
+    const int32_t y1 = std::max(y_[size_t(a)], y_[size_t(b)]) + 1;
+    const size_t w = size_t(grid_->width()) + 1;
+    const int32_t* p = blocked_sum_.data();
+    const int32_t blocked = p[size_t(y1) * w + size_t(x1)] - p[size_t(y0) * w + size_t(x1)] -
+                            p[size_t(y1) * w + size_t(x0)] + p[size_t(y0) * w + size_t(x0)];
+    return blocked == 0 ? (x1 - x0) + (y1 - y0) - 2 : -1;
+  }
   // Admissible, consistent estimate of d(a, b): Manhattan or the landmarks' bound, the larger.
   int32_t heuristic(int32_t a, int32_t b) const {
     int32_t h = manhattan(a, b);
@@ -197,7 +212,9 @@ class DistanceOracle final : public Distances {
 
   const Grid* grid_;
   std::vector<int32_t> goals_;
-  std::vector<int32_t> x_, y_;              // coordinates per cell (no divisions in the heuristic)
+  std::vector<int32_t> x_, y_;  // coordinates per cell (no divisions in the heuristic)
+  // Blocked cells in [0, x) x [0, y) at y * (width + 1) + x (free_box).
+  std::vector<int32_t> blocked_sum_;
   static constexpr uint16_t kFar = 0xffff;  // landmark distance: unreachable (or too far)
   int num_landmarks_ = 0;
   std::vector<uint16_t> landmark_dist_;  // cell-major: the landmarks of one cell side by side

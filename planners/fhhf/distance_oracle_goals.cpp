@@ -239,6 +239,7 @@ void DistanceOracle::bfs_expand(Search& s, size_t want) {
 // A distance that does not fit 16 bits sends the agent back to the reverse A* for this goal.
 int32_t DistanceOracle::bfs_get(int agent, Search& s, int32_t cell) {
   if (const int32_t d = bfs_known(s, cell); d >= 0) return d;
+  if (const int32_t d = free_box(cell, s.goal); d >= 0) return d;
   if (s.bits != nullptr) {
     while (s.bfs[size_t(cell)] == kUnseen16 && s.bit_lo <= s.bit_hi) bit_layer(s);
     if (s.bfs[size_t(cell)] != kUnseen16) return s.bfs[size_t(cell)];

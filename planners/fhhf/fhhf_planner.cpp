@@ -28,6 +28,20 @@ std::unique_ptr<I> make_component(Params& params, const Context& ctx, const std:
   return Registry<I>::instance().create(name, child, ctx);
 }
 
+// A parallel loop over chunks of `range`; a range of one chunk (at most its grain) runs on the
+// calling thread: a TBB dispatch costs about a microsecond, as much as a whole stage of the
+// smallest instances. The same chunks either way, each writing only its own slots, so the
+// result does not depend on it.
+template <class Body>
+void for_chunks(const tbb::blocked_range<int>& range, const Body& body) {
+  if (range.empty()) return;
+  if (!range.is_divisible()) {
+    body(range);
+    return;
+  }
+  mapfbench::parallel_for(range, body);
+}
+
 double ms_since(Clock::time_point& t0) {
   const auto now = Clock::now();
   const double ms = std::chrono::duration<double, std::milli>(now - t0).count();
@@ -250,7 +264,7 @@ bool FhhfPlanner::watch_progress(const Budget& budget) {
   const int n = int(current_.size());
   goal_dist_.resize(size_t(n));
   std::atomic<bool> stop{false};
-  mapfbench::parallel_for(tbb::blocked_range<int>(0, n, 64), [&](const tbb::blocked_range<int>& r) {
+  for_chunks(tbb::blocked_range<int>(0, n, 64), [&](const tbb::blocked_range<int>& r) {
     for (int a = r.begin(); a < r.end(); ++a) {
       if (cut(budget, stop)) return;
       goal_dist_[size_t(a)] = dist_->get(a, current_[size_t(a)]);
@@ -278,7 +292,7 @@ bool FhhfPlanner::plan_individually(const StageContext& ctx, const Budget& budge
   const int n = int(current_.size());
   replan_ok_.assign(size_t(n), 1);
   std::atomic<bool> stop{false};
-  mapfbench::parallel_for(tbb::blocked_range<int>(0, n, 8), [&](const tbb::blocked_range<int>& r) {
+  for_chunks(tbb::blocked_range<int>(0, n, 8), [&](const tbb::blocked_range<int>& r) {
     for (int a = r.begin(); a < r.end(); ++a) {
       if (cut(budget, stop)) return;
       replan_ok_[size_t(a)] = individual_->plan(ctx, a, SpaceTimeObstacles{}, paths_.row(a));
@@ -322,7 +336,7 @@ bool FhhfPlanner::replan_around_committed(const StageContext& ctx, const Budget&
   const int m = int(remaining_.size());
   replan_ok_.assign(size_t(m), 0);
   std::atomic<bool> stop{false};
-  mapfbench::parallel_for(tbb::blocked_range<int>(0, m, 4), [&](const tbb::blocked_range<int>& r) {
+  for_chunks(tbb::blocked_range<int>(0, m, 4), [&](const tbb::blocked_range<int>& r) {
     for (int i = r.begin(); i < r.end(); ++i) {
       if (cut(budget, stop)) return;
       const int a = remaining_[size_t(i)];
@@ -374,7 +388,7 @@ bool FhhfPlanner::resolve_groups(const StageContext& ctx, const Budget& budget) 
   const int G = groups_.size();
   group_ok_.assign(size_t(G), 0);
   std::atomic<bool> stop{false};
-  mapfbench::parallel_for(tbb::blocked_range<int>(0, G, 1), [&](const tbb::blocked_range<int>& r) {
+  for_chunks(tbb::blocked_range<int>(0, G, 1), [&](const tbb::blocked_range<int>& r) {
     for (int g = r.begin(); g < r.end(); ++g) {
       if (cut(budget, stop)) return;
       group_ok_[size_t(g)] = solve_group(ctx, groups_.group(g), /*require_progress=*/true);
@@ -620,20 +634,19 @@ bool FhhfPlanner::pibt_step() {
   };
   const int n = int(current_.size());
   fan_dist_.resize(size_t(n) * kFanout);
-  mapfbench::parallel_for(tbb::blocked_range<int>(0, n, 256),
-                          [&](const tbb::blocked_range<int>& r) {
-                            for (int a = r.begin(); a < r.end(); ++a) {
-                              int32_t* out = &fan_dist_[size_t(a) * kFanout];
-                              if (next_[size_t(a)] != kernels::PibtKernel::kUndecided) {
-                                out[kFanout - 1] = kNotLookedUp;  // fixed: asked only by swaps
-                                continue;
-                              }
-                              const int32_t here = current_[size_t(a)];
-                              size_t k = 0;
-                              for (int32_t c : grid_->neighbors(here)) out[k++] = dist(a, c);
-                              out[kFanout - 1] = dist(a, here);
-                            }
-                          });
+  for_chunks(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
+    for (int a = r.begin(); a < r.end(); ++a) {
+      int32_t* out = &fan_dist_[size_t(a) * kFanout];
+      if (next_[size_t(a)] != kernels::PibtKernel::kUndecided) {
+        out[kFanout - 1] = kNotLookedUp;  // fixed: asked only by swaps
+        continue;
+      }
+      const int32_t here = current_[size_t(a)];
+      size_t k = 0;
+      for (int32_t c : grid_->neighbors(here)) out[k++] = dist(a, c);
+      out[kFanout - 1] = dist(a, here);
+    }
+  });
   auto d = [&](int i, int32_t c) {
     const int32_t here = current_[size_t(i)];
     const int32_t* in = &fan_dist_[size_t(i) * kFanout];

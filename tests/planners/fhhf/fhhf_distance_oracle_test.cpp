@@ -163,6 +163,41 @@ TEST(FhhfDistanceOracle, ExpensiveSearchesBecomeBfsAndStayExact) {
   EXPECT_EQ(oracle.bfs_searches(), inst.num_agents());
 }
 
+// A query whose rectangle to the goal holds no blocked cell is answered by Manhattan without a
+// search: on an empty map no agent ever searches (in either mode); beside a wall the shortcut
+// does not apply across it, and every answer still matches the BFS.
+TEST(FhhfDistanceOracle, FreeRectanglesNeedNoSearch) {
+  const Instance open_map = testing::random_instance(24, 20, 0.0, 12, 21);
+  for (int32_t bfs_first_cells : {0, DistanceOracle::kBfsFirstCells}) {
+    DistanceOracle oracle(*open_map.grid, open_map.goals, 8, bfs_first_cells);
+    DistanceTable bfs(*open_map.grid, open_map.goals);
+    for (int a = 0; a < open_map.num_agents(); ++a)
+      for (int32_t c = 0; c < open_map.grid->size(); c += 3) {
+        ASSERT_EQ(oracle.get(a, c), bfs.get(a, c));
+        EXPECT_EQ(oracle.peek(a, c), bfs.get(a, c));
+      }
+    EXPECT_EQ(oracle.total_expansions(), 0);
+    EXPECT_EQ(oracle.bfs_searches(), 0);
+  }
+  // A wall across the middle with one gap at the left end: the cells right of the gap on the
+  // other side are farther than Manhattan.
+  std::vector<std::string> rows(9, std::string(15, '.'));
+  for (int x = 1; x < 15; ++x) rows[4][size_t(x)] = '@';
+  const Instance walled = mapfbench::testing::make_instance(
+      mapfbench::testing::grid_from_rows(rows), {{14, 0}, {3, 1}}, {{14, 8}, {5, 2}});
+  for (int32_t bfs_first_cells : {0, DistanceOracle::kBfsFirstCells}) {
+    DistanceOracle oracle(*walled.grid, walled.goals, 8, bfs_first_cells);
+    DistanceTable bfs(*walled.grid, walled.goals);
+    const Grid& g = *walled.grid;
+    EXPECT_EQ(oracle.get(0, g.id(14, 0)), 8 + 2 * 14);
+    for (int a = 0; a < 2; ++a)
+      for (int32_t c = 0; c < g.size(); ++c)
+        if (g.passable(c)) {
+          EXPECT_EQ(oracle.get(a, c), bfs.get(a, c)) << a << " " << c;
+        }
+  }
+}
+
 // On a small map every search is a BFS from the first query on (kBfsFirstCells): exact too.
 TEST(FhhfDistanceOracle, SmallMapsSearchByBfsFromTheStart) {
   const Instance inst = testing::random_instance(40, 30, 0.25, 20, 13);
