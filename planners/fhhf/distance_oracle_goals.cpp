@@ -113,32 +113,54 @@ void DistanceOracle::bit_layer(Search& s) {
   const uint16_t d = uint16_t(s.bit_dist + 1);
   int32_t new_lo = rows, new_hi = -1;
   int64_t found = 0;
-  for (int32_t r = lo; r <= hi; ++r) {
-    const uint64_t* f = front + size_t(r) * wpr;
-    const uint64_t* up = r > 0 ? f - wpr : nullptr;
-    const uint64_t* down = r + 1 < rows ? f + wpr : nullptr;
-    bool any = false;
-    for (size_t w = 0; w < wpr; ++w) {
-      uint64_t reach = (f[w] << 1) | (f[w] >> 1);
-      if (w > 0) reach |= f[w - 1] >> 63;
-      if (w + 1 < wpr) reach |= f[w + 1] << 63;
-      if (up != nullptr) reach |= up[w];
-      if (down != nullptr) reach |= down[w];
-      const size_t k = size_t(r) * wpr + w;
-      const uint64_t fresh = reach & passable_bits_[k] & ~visited[k];
-      if (fresh == 0) continue;
-      any = true;
-      next[k] = fresh;
-      visited[k] |= fresh;
-      uint16_t* row = s.bfs + size_t(r * grid_->width()) + w * 64;
-      for (uint64_t m = fresh; m != 0; m &= m - 1) {
-        row[std::countr_zero(m)] = d;
-        ++found;
-      }
+  if (wpr == 1) {
+    // Maps at most 64 wide (all the small benchmark maps): a row is one word, so the loop
+    // below without its word loop and edge tests, the same cells and distances.
+    const int32_t width = grid_->width();
+    const uint64_t* pass = passable_bits_.data();
+    for (int32_t r = lo; r <= hi; ++r) {
+      const uint64_t f = front[r];
+      uint64_t reach = (f << 1) | (f >> 1);
+      if (r > 0) reach |= front[r - 1];
+      if (r + 1 < rows) reach |= front[r + 1];
+      // Branch-free but for the distance writes: whether a row gains cells is data-dependent.
+      const uint64_t fresh = reach & pass[r] & ~visited[r];
+      next[r] = fresh;
+      visited[r] |= fresh;
+      uint16_t* row = s.bfs + size_t(r) * size_t(width);
+      for (uint64_t m = fresh; m != 0; m &= m - 1) row[std::countr_zero(m)] = d;
+      found += std::popcount(fresh);
+      new_lo = fresh != 0 && r < new_lo ? r : new_lo;
+      new_hi = fresh != 0 ? r : new_hi;
     }
-    if (any) {
-      new_lo = std::min(new_lo, r);
-      new_hi = r;
+  } else {
+    for (int32_t r = lo; r <= hi; ++r) {
+      const uint64_t* f = front + size_t(r) * wpr;
+      const uint64_t* up = r > 0 ? f - wpr : nullptr;
+      const uint64_t* down = r + 1 < rows ? f + wpr : nullptr;
+      bool any = false;
+      for (size_t w = 0; w < wpr; ++w) {
+        uint64_t reach = (f[w] << 1) | (f[w] >> 1);
+        if (w > 0) reach |= f[w - 1] >> 63;
+        if (w + 1 < wpr) reach |= f[w + 1] << 63;
+        if (up != nullptr) reach |= up[w];
+        if (down != nullptr) reach |= down[w];
+        const size_t k = size_t(r) * wpr + w;
+        const uint64_t fresh = reach & passable_bits_[k] & ~visited[k];
+        if (fresh == 0) continue;
+        any = true;
+        next[k] = fresh;
+        visited[k] |= fresh;
+        uint16_t* row = s.bfs + size_t(r * grid_->width()) + w * 64;
+        for (uint64_t m = fresh; m != 0; m &= m - 1) {
+          row[std::countr_zero(m)] = d;
+          ++found;
+        }
+      }
+      if (any) {
+        new_lo = std::min(new_lo, r);
+        new_hi = r;
+      }
     }
   }
   old_rows[0] = new_lo;
