@@ -67,8 +67,13 @@ class BalancedGreedy final : public IndividualPlanner {
     uint64_t tie;
   };
 
-  static uint64_t tie(const StageContext& ctx, int agent, uint64_t t, int32_t cell) {
-    return counter_hash(ctx.seed, uint64_t(agent), t, RngPurpose::tie_break, uint64_t(cell));
+  // counter_hash(seed, agent, t, tie_break, cell) is tie(prefix(...), cell): the common part is
+  // mixed once for the neighbours of a cell.
+  static uint64_t tie_prefix(const StageContext& ctx, int agent, uint64_t t) {
+    return counter_hash_prefix(ctx.seed, uint64_t(agent), t, RngPurpose::tie_break);
+  }
+  static uint64_t tie(uint64_t prefix, int32_t cell) {
+    return counter_hash_finish(prefix, uint64_t(cell));
   }
 
   // Without obstacles the best move is a neighbour one closer to the goal (4-connected grids
@@ -81,7 +86,8 @@ class BalancedGreedy final : public IndividualPlanner {
     const int32_t dc = ctx.dist->get(agent, c);
     std::array<Cand, 4> cands{};
     int m = 0;
-    for (int32_t n : ctx.grid->neighbors(c)) cands[size_t(m++)] = {n, 0, tie(ctx, agent, t, n)};
+    const uint64_t prefix = tie_prefix(ctx, agent, t);
+    for (int32_t n : ctx.grid->neighbors(c)) cands[size_t(m++)] = {n, 0, tie(prefix, n)};
     sort(cands, m);
     for (int i = 0; i < m; ++i)
       if (ctx.dist->get(agent, cands[size_t(i)].cell) == dc - 1) return cands[size_t(i)].cell;
@@ -92,8 +98,9 @@ class BalancedGreedy final : public IndividualPlanner {
                                   const SpaceTimeObstacles& obstacles) {
     std::array<Cand, 5> cands{};
     int m = 0;
+    const uint64_t prefix = tie_prefix(ctx, agent, t);
     auto push = [&](int32_t n) {
-      cands[size_t(m++)] = {n, ctx.dist->get(agent, n), tie(ctx, agent, t, n)};
+      cands[size_t(m++)] = {n, ctx.dist->get(agent, n), tie(prefix, n)};
     };
     for (int32_t n : ctx.grid->neighbors(c)) push(n);
     push(c);

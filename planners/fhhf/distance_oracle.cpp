@@ -455,7 +455,7 @@ void DistanceOracle::retarget(Search& s, int32_t target) {
   s.target = target;
 }
 
-int32_t DistanceOracle::get(int agent, int32_t cell) {
+int32_t DistanceOracle::search(int agent, int32_t cell) {
   Search& s = searches_[size_t(agent)];
   if (s.bfs != nullptr) return bfs_get(agent, s, cell);
   if (s.table == nullptr) {

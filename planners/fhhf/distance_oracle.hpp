@@ -65,8 +65,17 @@ class DistanceOracle final : public Distances {
   DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks = 8,
                  int32_t bfs_first_cells = kBfsFirstCells);
 
-  // Exact 4-connected distance from `cell` to the agent's goal (kInf when unreachable).
-  int32_t get(int agent, int32_t cell) override;
+  // Exact 4-connected distance from `cell` to the agent's goal (kInf when unreachable). Inline
+  // for the common case of the small maps, a cell the agent's bit-parallel BFS has reached
+  // (one read: PIBT's rollouts ask thousands per step).
+  int32_t get(int agent, int32_t cell) override {
+    const Search& s = searches_[size_t(agent)];
+    if (s.bits != nullptr) {
+      const uint16_t d = s.bfs[size_t(cell)];
+      if (d != kUnseen16) return d;
+    }
+    return search(agent, cell);
+  }
   // The exact distance if already known without searching, else -1.
   int32_t peek(int agent, int32_t cell) const;
   // A lower bound without searching: the exact distance when known, else the heuristic (an
@@ -154,6 +163,8 @@ class DistanceOracle final : public Distances {
   // at least 1/32 of the passable cells (an A* expansion costs several BFS ones).
   static constexpr int64_t kBfsSwitch = 1024;
 
+  // get() past its inline case: looks up or searches.
+  int32_t search(int agent, int32_t cell);
   void init(int agent, Search& s, int32_t goal);
   // Lazy BFS mode (distance_oracle_goals.cpp).
   // `agent` >= 0: bit-parallel in the agent's slab slices (bit_bfs_), else in vectors of its own.

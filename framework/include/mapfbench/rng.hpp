@@ -25,13 +25,24 @@ constexpr uint64_t mix64(uint64_t x) {
   return x ^ (x >> 31);
 }
 
-constexpr uint64_t counter_hash(uint64_t seed, uint64_t agent, uint64_t timestep,
-                                RngPurpose purpose, uint64_t extra = 0) {
+// counter_hash before its last argument: counter_hash(s, a, t, p, x) ==
+// counter_hash_finish(counter_hash_prefix(s, a, t, p), x), so a caller hashing many `extra`
+// values for one (seed, agent, timestep, purpose), e.g. PIBT's candidate cells, mixes the
+// prefix once.
+constexpr uint64_t counter_hash_prefix(uint64_t seed, uint64_t agent, uint64_t timestep,
+                                       RngPurpose purpose) {
   uint64_t h = mix64(seed ^ 0x6a09e667f3bcc909ULL);
   h = mix64(h ^ agent);
   h = mix64(h ^ timestep);
-  h = mix64(h ^ static_cast<uint64_t>(purpose));
-  return mix64(h ^ extra);
+  return mix64(h ^ static_cast<uint64_t>(purpose));
+}
+constexpr uint64_t counter_hash_finish(uint64_t prefix, uint64_t extra) {
+  return mix64(prefix ^ extra);
+}
+
+constexpr uint64_t counter_hash(uint64_t seed, uint64_t agent, uint64_t timestep,
+                                RngPurpose purpose, uint64_t extra = 0) {
+  return counter_hash_finish(counter_hash_prefix(seed, agent, timestep, purpose), extra);
 }
 
 // Uniform in [0, 1) from a hash (53 mantissa bits).

@@ -102,10 +102,11 @@ class PibtKernel {
     };
     std::array<Cand, 5> cands;
     int m = 0;
+    // counter_hash(seed, i, t, tie_break, c), its common part mixed once for the 5 cells.
+    const uint64_t tie_prefix =
+        counter_hash_prefix(seed, uint64_t(i), uint64_t(t), RngPurpose::tie_break);
     auto push = [&](int32_t c) {
-      cands[size_t(m++)] = {
-          c, int32_t(dist(i, c)),
-          counter_hash(seed, uint64_t(i), uint64_t(t), RngPurpose::tie_break, uint64_t(c))};
+      cands[size_t(m++)] = {c, int32_t(dist(i, c)), counter_hash_finish(tie_prefix, uint64_t(c))};
     };
     for (int32_t c : grid_->neighbors(here)) push(c);
     push(here);
