@@ -130,10 +130,18 @@ class SpaceTimeAstar {
       return (from == q.goal && to == q.goal) ? 0 : 1;
     }
     bool pruned(int32_t /*f*/) const { return false; }
-    uint64_t tie(int32_t cell, int32_t t) const {
-      return counter_hash(q.seed, uint64_t(q.agent), uint64_t(q.t + t), RngPurpose::tie_break,
-                          uint64_t(cell));
+    // counter_hash(seed, agent, q.t + t, tie_break, cell); the successors of a node share t,
+    // so the common part is mixed once per expansion (the same values).
+    uint64_t tie(int32_t cell, int32_t t) {
+      if (t != prefix_t) {
+        prefix_t = t;
+        prefix = counter_hash_prefix(q.seed, uint64_t(q.agent), uint64_t(q.t + t),
+                                     RngPurpose::tie_break);
+      }
+      return counter_hash_finish(prefix, uint64_t(cell));
     }
+    int32_t prefix_t = -1;
+    uint64_t prefix = 0;
     bool allowed(int32_t from, int32_t to, int32_t t) const {
       return obstacles.allowed(from, to, t + 1);
     }
