@@ -128,8 +128,11 @@ void DistanceOracle::bit_layer(Search& s) {
       next[r] = fresh;
       visited[r] |= fresh;
       uint16_t* row = s.bfs + size_t(r) * size_t(width);
-      for (uint64_t m = fresh; m != 0; m &= m - 1) row[std::countr_zero(m)] = d;
-      found += std::popcount(fresh);
+      // Counted in the loop: std::popcount is a library call on the baseline x86-64 target.
+      for (uint64_t m = fresh; m != 0; m &= m - 1) {
+        row[std::countr_zero(m)] = d;
+        ++found;
+      }
       new_lo = fresh != 0 && r < new_lo ? r : new_lo;
       new_hi = fresh != 0 ? r : new_hi;
     }
