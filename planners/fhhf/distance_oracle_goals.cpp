@@ -107,8 +107,12 @@ void DistanceOracle::bit_layer(Search& s) {
   const int next_buffer = s.bit_cur ^ 1;
   uint64_t* next = s.bits + size_t(1 + next_buffer) * words;
   int32_t(&old_rows)[2] = s.bit_rows[next_buffer];
-  for (int32_t r = old_rows[0]; r <= old_rows[1]; ++r)
-    std::fill(next + size_t(r) * wpr, next + size_t(r + 1) * wpr, 0);
+  if (wpr == 1) {  // one store a row, not a memset call
+    for (int32_t r = old_rows[0]; r <= old_rows[1]; ++r) next[r] = 0;
+  } else {
+    for (int32_t r = old_rows[0]; r <= old_rows[1]; ++r)
+      std::fill(next + size_t(r) * wpr, next + size_t(r + 1) * wpr, 0);
+  }
   const int32_t lo = std::max(0, s.bit_lo - 1), hi = std::min(rows - 1, s.bit_hi + 1);
   const uint16_t d = uint16_t(s.bit_dist + 1);
   int32_t new_lo = rows, new_hi = -1;
