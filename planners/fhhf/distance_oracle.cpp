@@ -150,8 +150,17 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   // The BFS mode's index of the passable cells, where every agent's table would fit.
   int32_t passable = 0;
   for (int32_t c = 0; c < grid.size(); ++c) passable += grid.passable(c) ? 1 : 0;
-  const bool bfs_only = passable <= bfs_first_cells &&
-                        size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes;
+  // Every search a BFS from the start: on small maps, and on sparse ones (at most a quarter of
+  // the cells passable: orz900d, w_woundedcoast, brc202d), which are corridors where Manhattan
+  // steers a reverse A* badly and its first query floods about the disk a BFS settles, at a heap
+  // operation per cell (measured, random-1, N = 1000, cold: the first step 600-680 -> 145 ms on
+  // w_woundedcoast, 666-778 -> 338 ms on orz900d, 207-211 -> 137-168 ms on brc202d). Dense large
+  // maps (the warehouses, the cities) keep the reverse A*: there its band is much smaller than
+  // the map (the paper's point: 56-69 ms with it, 69-91 ms without).
+  const bool bfs_start = bfs_first_cells > 0 && (passable <= bfs_first_cells ||
+                                                 int64_t(passable) * 4 <= int64_t(grid.size()));
+  const bool bfs_only =
+      bfs_start && size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes;
   // Where every search is a BFS the heuristic only serves the fallback's estimates under a
   // step time limit: Manhattan does, and the landmarks' BFS (a tenth of the first step on the
   // smallest maps) is skipped.
@@ -167,7 +176,7 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
       if (grid.passable(c)) passable_index_[size_t(c)] = passable_count_++;
     bfs_allowed_ = true;
     bfs_switch_ = std::max<int64_t>(kBfsSwitch, passable / 32);
-    bfs_first_ = passable <= bfs_first_cells;
+    bfs_first_ = bfs_start;
     passable_offsets_.reserve(size_t(passable_count_) + 1);
     passable_offsets_.push_back(0);
     for (int32_t c = 0; c < grid.size(); ++c) {

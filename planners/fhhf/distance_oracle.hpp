@@ -28,9 +28,11 @@
 // so is every search for a new goal (lifelong set_goal). The BFS settles a disk around the goal
 // at a few nanoseconds a cell, after which every query inside it is one array read, never a
 // local search or a re-aiming. Only where the tables of all agents fit (kBfsMaxBytes); distances
-// are exact either way, so solutions do not depend on the mode. On small maps (kBfsFirstCells)
-// every search is such a BFS from the start, run bit-parallel over row bitsets (bit_layer) where
-// the map is compact enough for that to be cheaper.
+// are exact either way, but the callers of peek/estimate see which cells are known yet, so a
+// solution can differ between the modes (orz900d, random-1: SOC 1,148,666 with the reverse A*,
+// 1,148,326 with the BFS). On small maps (kBfsFirstCells) and sparse ones every search is such a
+// BFS from the start, run bit-parallel over row bitsets (bit_layer) where the map is compact enough
+// for that to be cheaper.
 //
 // Thread safety, as DistanceTable: queries for different agents may run concurrently; queries
 // for one agent must come from one thread at a time (FHHF partitions every parallel stage by
@@ -57,7 +59,8 @@ class DistanceOracle final : public Distances {
   // On maps with at most this many passable cells every search is a BFS from the start: a
   // whole BFS costs less there than the reverse A*'s bookkeeping for the first queries
   // (measured: the first step on 32 x 32 to 128 x 128 maps; above, the warehouses and the
-  // 256 x 256 cities lose).
+  // 256 x 256 cities lose). So it is on sparse maps of any size (at most a quarter of the cells
+  // passable; see the constructor).
   static constexpr int32_t kBfsFirstCells = 16384;
 
   // `landmarks`: how many landmarks the heuristic uses (0: Manhattan only). `bfs_first_cells`:

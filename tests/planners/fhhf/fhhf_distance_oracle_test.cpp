@@ -9,6 +9,7 @@
 #include "mapfbench/rng.hpp"
 #include "planners/fhhf/distance_oracle.hpp"
 #include "tests/planners/fhhf/fhhf_test_support.hpp"
+#include "tests/test_support.hpp"
 
 namespace mapfbench::fhhf {
 namespace {
@@ -211,6 +212,34 @@ TEST(FhhfDistanceOracle, SmallMapsSearchByBfsFromTheStart) {
       }
   }
   EXPECT_EQ(oracle.bfs_searches(), inst.num_agents());
+}
+
+// Above the small-map bound, a sparse map (at most a quarter of its cells passable: corridors,
+// as orz900d or w_woundedcoast) also searches by BFS from the start, and a dense one starts with
+// the reverse A*; the bound is lowered here so that small maps stand for large ones.
+TEST(FhhfDistanceOracle, SparseMapsSearchByBfsFromTheStartDenseOnesByReverseAStar) {
+  std::vector<std::string> rows;
+  for (int y = 0; y < 41; ++y) {
+    std::string row(41, y % 5 == 0 ? '.' : '@');
+    row[0] = '.';  // the spine joining the corridors
+    rows.push_back(row);
+  }
+  auto comb = mapfbench::testing::grid_from_rows(rows);
+  ASSERT_LE(comb->num_passable() * 4, comb->size());
+  const std::vector<int32_t> goals = {comb->id(40, 0), comb->id(40, 40), comb->id(0, 20)};
+  DistanceOracle sparse(*comb, goals, 8, /*bfs_first_cells=*/100);
+  DistanceTable reference(*comb, goals);
+  for (int a = 0; a < 3; ++a)
+    for (int32_t c = 0; c < comb->size(); ++c)
+      if (comb->passable(c)) {
+        EXPECT_EQ(sparse.get(a, c), reference.get(a, c)) << a << " " << c;
+      }
+  EXPECT_EQ(sparse.bfs_searches(), 3);
+
+  const Instance inst = testing::random_instance(40, 30, 0.25, 20, 13);
+  DistanceOracle dense(*inst.grid, inst.goals, 8, /*bfs_first_cells=*/100);
+  for (int a = 0; a < inst.num_agents(); ++a) dense.get(a, inst.starts[size_t(a)]);
+  EXPECT_EQ(dense.bfs_searches(), 0);
 }
 
 // A long thin map (wide rows, few of them per cell) takes the queue BFS instead of the
