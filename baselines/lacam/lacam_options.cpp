@@ -1,6 +1,8 @@
 // Parameter reading for LaCAM / LaCAM*; the doc strings are what `mapfbench list` prints.
 #include "baselines/lacam/lacam_options.hpp"
 
+#include <algorithm>
+
 namespace mapfbench::baselines {
 
 LacamOptions LacamOptions::read(Params& p) {
@@ -62,6 +64,17 @@ LacamOptions LacamOptions::read(Params& p) {
                  "order matters, and it differs only where distances exceed the divisor",
                  at_least(0));
   return o;
+}
+
+ParamDefaults LacamOptions::star_defaults(const ParamDefaults& over) {
+  static const ParamDefaults kStar = {
+      {"anytime", "true"},           {"scatter", "true"}, {"pibt_runs", "10"},
+      {"random_insert_prob", "0.01"}, {"refine", "true"},  {"priority_divisor", "10000"}};
+  ParamDefaults out = over;
+  for (const auto& kv : kStar)
+    if (std::none_of(over.begin(), over.end(), [&](const auto& o) { return o.first == kv.first; }))
+      out.push_back(kv);
+  return out;
 }
 
 }  // namespace mapfbench::baselines

@@ -26,6 +26,11 @@ struct LacamOptions {
   // Reads every option from `p` (ranges checked), with the initialisers above as the defaults
   // unless the registered name gives its own.
   static LacamOptions read(Params& p);
+
+  // `lacam_star`'s registered defaults over the initialisers (the options Kei18/lacam3 runs
+  // with), the one list every name that searches as lacam_star does registers (the planner, the
+  // FHHF guide), so they cannot drift apart; `over` first (its keys replace the list's).
+  static ParamDefaults star_defaults(const ParamDefaults& over = {});
 };
 
 }  // namespace mapfbench::baselines

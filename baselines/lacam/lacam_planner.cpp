@@ -36,8 +36,6 @@ MAPFBENCH_REGISTER(Planner, LacamPlanner, "lacam",
 MAPFBENCH_REGISTER(Planner, LacamPlanner, "lacam_star",
                    "LaCAM* (Okumura, IJCAI-23) anytime, with the Engineering LaCAM* options "
                    "(AAMAS-24) on",
-                   {"anytime", "true"}, {"scatter", "true"}, {"pibt_runs", "10"},
-                   {"random_insert_prob", "0.01"}, {"refine", "true"},
-                   {"priority_divisor", "10000"})
+                   LacamOptions::star_defaults())
 
 }  // namespace mapfbench::baselines

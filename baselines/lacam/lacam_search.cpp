@@ -83,6 +83,7 @@ void LacamSearch::init_kernels() {
     window_trapped_.assign(size_t(opt_.pibt_runs), -1);
   }
   lnodes_.push_back({-1, -1, -1, 0});  // the shared root: no constraint
+  rng_ = SplitMix64(counter_hash(seed_, 0, 0, RngPurpose::lacam, 3));
 }
 
 uint64_t LacamSearch::key(const Config& c, int depth) const {
@@ -423,48 +424,53 @@ void LacamSearch::refine_round(const Budget& budget, Observer& obs) {
   if (goal_ != -1) goal_g_reported_ = std::min(goal_g_reported_, nodes_[size_t(goal_)].g);
 }
 
-PlanResult LacamSearch::run(const Budget& budget, Observer& obs) {
-  PlanResult result;
+bool LacamSearch::prepare(const Budget& budget, bool resumable) {
+  if (init_ != -1) return true;
   // Every table is needed by the first PIBT step anyway: build them all in parallel, which also
   // makes them read-only, as the parallel PIBT runs and refiners require.
   if (!windowed()) dist_->complete_all([&] { return budget.expired(); });
-  if (opt_.scatter && !budget.expired()) {
+  if (opt_.scatter && !scatter_ready_ && !budget.expired()) {
     // Half of what is left at most, as the published planner: the search needs the rest.
     Budget half = budget;
     if (budget.deadline()) half = budget.combined(Budget::milliseconds(budget.remaining_ms() / 2));
-    scatter_ = std::make_unique<Scatter>(*instance_, *dist_, opt_.scatter_margin, seed_);
-    scatter_->build(half, 16);
-    for (auto& k : kernels_) k.set_preferences(scatter_.get());
+    if (!scatter_)
+      scatter_ = std::make_unique<Scatter>(*instance_, *dist_, opt_.scatter_margin, seed_);
+    if (scatter_->build_some(half, 16) || !resumable) {
+      scatter_->finish();
+      for (auto& k : kernels_) k.set_preferences(scatter_.get());
+      scatter_ready_ = true;
+    }
   }
-  if (opt_.refine && opt_.anytime)
+  if (opt_.refine && opt_.anytime && refiners_.empty())
     for (int r = 0; r < opt_.refiners; ++r) refiners_.emplace_back(*instance_, *dist_);
-
-  SplitMix64 rng(counter_hash(seed_, 0, 0, RngPurpose::lacam, 3));
   // Tables the deadline cut short would be filled lazily, one by one, by the first node.
-  if (!budget.expired()) {
-    init_ = create(Config(instance_->starts), -1);
-    open_.push_back(init_);
-    window_bound_ = nodes_[size_t(init_)].h;
-  }
-  bool capped = false;
-  int64_t since_refine = 0;
+  if (budget.expired() || (opt_.scatter && !scatter_ready_)) return false;
+  init_ = create(Config(instance_->starts), -1);
+  open_.push_back(init_);
+  window_bound_ = nodes_[size_t(init_)].h;
+  return true;
+}
+
+bool LacamSearch::search(const Budget& budget, Observer& obs, bool resumable) {
+  capped_ = false;
+  if (finished_ || !prepare(budget, resumable)) return !finished_;
   Config next(static_cast<size_t>(n_));
   while (!open_.empty()) {
     if (budget.expired()) break;
     if (out_of_nodes(budget)) {
-      capped = true;
+      capped_ = true;
       break;
     }
-    if (goal_ != -1 && !refiners_.empty() && ++since_refine > opt_.search_iters_per_refine) {
-      since_refine = 0;
+    if (goal_ != -1 && !refiners_.empty() && ++since_refine_ > opt_.search_iters_per_refine) {
+      since_refine_ = 0;
       refine_round(budget, obs);
       continue;
     }
     ++iterations_;
     int hid = open_.front();
     bool at_front = true;
-    if (goal_ != -1 && opt_.random_insert_prob > 0 && rng.unit() < opt_.random_insert_prob) {
-      hid = open_[size_t(rng.below(open_.size()))];
+    if (goal_ != -1 && opt_.random_insert_prob > 0 && rng_.unit() < opt_.random_insert_prob) {
+      hid = open_[size_t(rng_.below(open_.size()))];
       at_front = false;
     }
     HNode* h = &nodes_[size_t(hid)];
@@ -479,13 +485,19 @@ PlanResult LacamSearch::run(const Budget& budget, Observer& obs) {
     if (windowed() && h->depth >= window_.depth) {  // a leaf, cheaper than the incumbent
       goal_ = hid;
       if (at_front) open_.pop_front();
-      if (h->f <= window_bound_) break;  // no leaf can be cheaper
+      if (h->f <= window_bound_) {  // no leaf can be cheaper
+        finished_ = true;
+        break;
+      }
       continue;
     }
     if (!windowed() && goal_ == -1 && h->config == instance_->goals) {
       goal_ = hid;
       check_goal_improved(obs);
-      if (!opt_.anytime) break;
+      if (!opt_.anytime) {
+        finished_ = true;
+        break;
+      }
       continue;
     }
     const int l = next_lnode(hid);
@@ -508,12 +520,24 @@ PlanResult LacamSearch::run(const Budget& budget, Observer& obs) {
       // solution is traced back along the cheapest parents known, here the fewest steps.
       rewrite(hid, known);
       if (opt_.anytime) check_goal_improved(obs);
-      open_.push_front(rng.unit() < opt_.restart_prob ? init_ : known);
+      open_.push_front(rng_.unit() < opt_.restart_prob ? init_ : known);
     } else {
       open_.push_front(create(Config(next), hid));
     }
   }
-  if (windowed()) return window_result(capped);
+  if (open_.empty()) finished_ = true;  // exhausted
+  if (!windowed()) check_goal_improved(obs);
+  return !finished_;
+}
+
+bool LacamSearch::advance(const Budget& budget, Observer& obs) {
+  return search(budget, obs, /*resumable=*/true);
+}
+
+PlanResult LacamSearch::run(const Budget& budget, Observer& obs) {
+  PlanResult result;
+  search(budget, obs, /*resumable=*/false);
+  if (windowed()) return window_result(capped_);
   // One last look at what the search graph holds (rewiring may have improved the goal).
   check_goal_improved(obs);
 
@@ -541,7 +565,7 @@ PlanResult LacamSearch::run(const Budget& budget, Observer& obs) {
   } else if (exhausted) {
     result.status = Status::infeasible;
     result.message = "search space exhausted: no solution";
-  } else if (capped) {
+  } else if (capped_) {
     result.status = Status::failed;
     result.message = "node cap " + std::to_string(budget.max_nodes()) + " reached";
   } else {

@@ -30,6 +30,7 @@
 #include "mapfbench/kernels/pibt_kernel.hpp"
 #include "mapfbench/kernels/pibt_priorities.hpp"
 #include "mapfbench/planner.hpp"
+#include "mapfbench/rng.hpp"
 
 namespace mapfbench::baselines {
 
@@ -70,6 +71,19 @@ class LacamSearch {
   // node cap the result is a pure function of the seed, whatever the thread count.
   PlanResult run(const Budget& budget, Observer& obs);
 
+  // The resumable form, for an online caller that spreads one search over several steps: each
+  // call continues the search where the last one stopped (its open list, explored set, incumbent,
+  // counters, and a scatter build cut short), until budget.max_nodes() counted over all calls so
+  // far (nodes_used()), the budget's deadline, or the search's end. True while it can go on (not
+  // exhausted, and not stopped at its first solution or its window's bound). The preparation too
+  // (distance tables, scatter) continues from call to call; the search starts once it is done.
+  // Given the same node caps call by call, the result does not depend on how the calls were cut
+  // by time only where no deadline cut them.
+  bool advance(const Budget& budget, Observer& obs);
+  // The best solution found so far (empty before the first).
+  const Solution& incumbent() const { return best_; }
+  int64_t nodes_used() const { return iterations_ + refine_iterations_; }
+
  private:
   struct LNode {
     int32_t parent;  // -1 for the root (no constraint)
@@ -96,6 +110,10 @@ class LacamSearch {
     int chain = -1;  // next node with the same hash bucket key
   };
 
+  // The search, as run() and advance() share it; `resumable`: a scatter build the budget cut is
+  // continued by the next call (run() uses what it has, as it always did).
+  bool search(const Budget& budget, Observer& obs, bool resumable);
+  bool prepare(const Budget& budget, bool resumable);
   bool windowed() const { return window_.dist != nullptr; }
   int32_t dist(int agent, int32_t cell) {
     return windowed() ? window_.dist->get(agent, cell) : dist_->get(agent, cell);
@@ -151,6 +169,13 @@ class LacamSearch {
   std::vector<int> window_trapped_;
   std::vector<LnsRefiner> refiners_;
   std::unique_ptr<Scatter> scatter_;
+  bool scatter_ready_ = false;  // scatter_'s paths steer the PIBT kernels
+
+  // The search loop's state, kept between advance() calls.
+  SplitMix64 rng_{0};
+  int64_t since_refine_ = 0;
+  bool capped_ = false;    // the last call stopped at the node cap
+  bool finished_ = false;  // stopped at its first solution or the window's bound, or exhausted
 
   std::deque<HNode> nodes_;  // stable addresses; ids are indices
   std::vector<LNode> lnodes_;

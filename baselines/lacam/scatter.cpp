@@ -65,48 +65,63 @@ bool Scatter::plan(int agent, const CollisionCounter& table, Path& out, const Bu
 }
 
 void Scatter::build(const Budget& budget, int max_passes) {
+  build_some(budget, max_passes);
+  finish();
+}
+
+bool Scatter::build_some(const Budget& budget, int max_passes) {
   const int n = instance_->num_agents();
-  std::vector<Path> paths(static_cast<size_t>(n));
-  CollisionCounter table(*instance_->grid);
-  SplitMix64 rng(counter_hash(seed_, 0, 0, RngPurpose::lacam, 7));
-  std::vector<int> order(static_cast<size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  std::vector<Path> best;
-  int64_t best_collisions = -1;
-  int64_t last = -1;
-  Path fresh;
-  for (passes_ = 0; passes_ < max_passes; ++passes_) {
-    std::shuffle(order.begin(), order.end(), rng);
-    bool cut = false;
-    for (int i : order) {
-      if (budget.expired()) {
-        cut = true;
-        break;
-      }
-      table.remove(i, paths[size_t(i)]);
-      if (plan(i, table, fresh, budget)) paths[size_t(i)] = fresh;
-      table.add(i, paths[size_t(i)]);
+  if (!started_) {
+    started_ = true;
+    paths_.assign(static_cast<size_t>(n), Path{});
+    table_.emplace(*instance_->grid);
+    rng_.emplace(counter_hash(seed_, 0, 0, RngPurpose::lacam, 7));
+    order_.resize(static_cast<size_t>(n));
+    std::iota(order_.begin(), order_.end(), 0);
+    passes_ = 0;
+  }
+  if (done_) return true;
+  for (; passes_ < max_passes; ++passes_) {
+    if (!shuffled_) {
+      std::shuffle(order_.begin(), order_.end(), *rng_);
+      shuffled_ = true;
     }
-    if (cut) break;
-    const int64_t c = table.collisions();
+    for (; next_agent_ < order_.size(); ++next_agent_) {
+      if (budget.expired()) return false;
+      const int i = order_[next_agent_];
+      table_->remove(i, paths_[size_t(i)]);
+      const bool planned = plan(i, *table_, fresh_, budget);
+      if (planned) paths_[size_t(i)] = fresh_;
+      table_->add(i, paths_[size_t(i)]);
+      if (!planned && budget.expired()) return false;  // cut inside its search: again next call
+    }
+    next_agent_ = 0;
+    shuffled_ = false;
+    const int64_t c = table_->collisions();
     if (initial_collisions_ == -1) initial_collisions_ = c;
-    if (best_collisions == -1 || c < best_collisions) {
-      best_collisions = c;
-      best = paths;
+    if (best_collisions_ == -1 || c < best_collisions_) {
+      best_collisions_ = c;
+      best_ = paths_;
     }
     // Stop once a pass (after the second) no longer reduces collisions, or none are left.
-    if (c == 0 || (passes_ >= 1 && c >= last)) {
+    if (c == 0 || (passes_ >= 1 && c >= last_)) {
       ++passes_;
       break;
     }
-    last = c;
+    last_ = c;
   }
-  if (best.empty()) best = std::move(paths);  // cut in the first pass: use what exists
-  final_collisions_ = best_collisions;
+  done_ = true;
+  return true;
+}
+
+void Scatter::finish() {
+  const int n = instance_->num_agents();
+  if (best_.empty()) best_ = paths_;  // cut in the first pass: use what exists
+  final_collisions_ = best_collisions_;
   for (int i = 0; i < n; ++i) {
     auto& nx = next_[size_t(i)];
     nx.clear();
-    const Path& p = best[size_t(i)];
+    const Path& p = best_[size_t(i)];
     for (size_t t = 0; t + 1 < p.size(); ++t) nx.push_back({p[t], p[t + 1]});
     std::sort(nx.begin(), nx.end());
   }

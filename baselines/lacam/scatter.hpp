@@ -7,13 +7,16 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
+#include "baselines/lacam/collision_counter.hpp"
 #include "mapfbench/budget.hpp"
 #include "mapfbench/distance_table.hpp"
 #include "mapfbench/instance.hpp"
 #include "mapfbench/kernels/pibt_preferences.hpp"
+#include "mapfbench/rng.hpp"
 #include "mapfbench/solution.hpp"
 
 namespace mapfbench::baselines {
@@ -25,6 +28,12 @@ class Scatter final : public kernels::PibtPreferences {
 
   // Runs the passes until no pass reduces collisions, `max_passes`, or the budget ends.
   void build(const Budget& budget, int max_passes);
+  // The same in pieces (an online caller spreading the work over several steps): each call
+  // continues the passes where the last one stopped; true once they are done, false when the
+  // budget cut them (call again). finish() then sets the paths PIBT follows from the best pass
+  // (a first pass cut short: what it has). build() is one such call and finish().
+  bool build_some(const Budget& budget, int max_passes);
+  void finish();
 
   int32_t preferred(int agent, int32_t cell) const override;
 
@@ -33,7 +42,7 @@ class Scatter final : public kernels::PibtPreferences {
   int passes() const { return passes_; }
 
  private:
-  bool plan(int agent, const class CollisionCounter& table, Path& out, const Budget& budget);
+  bool plan(int agent, const CollisionCounter& table, Path& out, const Budget& budget);
 
   const Instance* instance_;
   DistanceTable* dist_;
@@ -44,6 +53,19 @@ class Scatter final : public kernels::PibtPreferences {
   std::vector<int32_t> parent_;
   std::vector<uint32_t> closed_stamp_;
   uint32_t stamp_ = 0;
+  // The passes' state between build_some() calls.
+  bool started_ = false;
+  bool done_ = false;
+  bool shuffled_ = false;  // this pass's order is drawn
+  size_t next_agent_ = 0;  // position in order_ of the next agent to re-plan
+  std::vector<Path> paths_;
+  std::optional<CollisionCounter> table_;
+  std::optional<SplitMix64> rng_;
+  std::vector<int> order_;
+  std::vector<Path> best_;
+  int64_t best_collisions_ = -1;
+  int64_t last_ = -1;
+  Path fresh_;
   int64_t initial_collisions_ = -1;
   int64_t final_collisions_ = -1;
   int passes_ = 0;

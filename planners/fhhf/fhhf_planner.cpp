@@ -258,6 +258,7 @@ const Config& FhhfPlanner::step(const Budget& budget) {
   ms[kCongestion] = ms_since(t0);
   if (cut_) return finish_step(t0, ms, kLate);
   if (!gave_up) refine_plans(ctx, budget);
+  if (!gave_up) offer_window(ctx, budget);  // a guide may start its search from this window
   ms[kRefine] = ms_since(t0);
   execute_first_step(gave_up);  // ⑥
   ms[kMerge] = ms_since(t0);
@@ -455,6 +456,15 @@ bool FhhfPlanner::follow_guide(const StageContext& ctx, const Budget& budget) {
   std::fill(committed_.begin(), committed_.end(), uint8_t{1});
   ++totals_.guided_steps;
   return true;
+}
+
+// Before ⑥, not in the paper: the step's final window, every agent committed, at the full
+// horizon, handed to the guide (a search spread over the next steps starts from its end).
+void FhhfPlanner::offer_window(const StageContext& ctx, const Budget& budget) {
+  if (horizon_ < full_horizon_ ||
+      !std::all_of(committed_.begin(), committed_.end(), [](uint8_t c) { return c != 0; }))
+    return;
+  guide_->planned(ctx, paths_, budget);
 }
 
 // ⑥ Merge and execute the first step only.

@@ -61,6 +61,7 @@ class FhhfPlanner final : public OnlinePlanner {
   bool relieve_congestion(const StageContext& ctx, const Budget& budget);       // ⑤
   void refine_plans(const StageContext& ctx, const Budget& budget);  // after ⑤ (not the paper's)
   bool follow_guide(const StageContext& ctx, const Budget& budget);  // before ① (not the paper's)
+  void offer_window(const StageContext& ctx, const Budget& budget);  // before ⑥: to the guide
   void execute_first_step(bool fallback);                            // ⑥
   const Config& finish_step(Clock::time_point t0, std::array<double, kNumStages>& ms, Shortcut why);
   bool late(const Budget& budget) const;

@@ -5,6 +5,13 @@
 // AAMAS-24) on what is left of it, so the window each step executes is a stretch of a plan that
 // sees to the end, where stages 1-5 see H steps. A guide that does not fit its budget is absent
 // (the stages plan) and tried again after a back-off.
+//
+// The search is spread over several steps (`search_steps`, the horizon by default), so that it
+// fits a per-step time limit: on a step the stages planned, the guide keeps that step's window
+// (conflict-free, H steps) and starts the search from the window's end configuration; the next
+// steps execute the kept window unchanged and each continues the search (LacamSearch::advance)
+// with its share of the node budget in what is left of the step. Where the window ends the
+// search's best plan takes over, or, with none, the search is dropped and the back-off starts.
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -56,6 +63,14 @@ class LacamGuide final : public PlanGuide {
         "steps without a guide after a search that did not find one; doubled after each such "
         "search (so a map where the guide never fits pays its budget a few times only)",
         at_least(1));
+    search_steps_ = params.get<int>(
+        "search_steps", -1,
+        "steps one search is spread over (-1: the horizon H): on a step the stages planned, the "
+        "search starts from the end of its window, which the next steps execute unchanged, each "
+        "continuing the search with max_nodes / search_steps more iterations inside what is left "
+        "of the step; its plan takes over where the window ends (at most H steps on). 0: the "
+        "whole search on one step, from where the agents stand (no window kept)",
+        at_least(-1));
     // The search's own options (LacamOptions, as `lacam` and `lacam_star` read them): LaCAM's
     // first solution by default; `refiners` and `refine_max_subset` also shape the guide's LNS.
     options_ = baselines::LacamOptions::read(params);
@@ -70,6 +85,7 @@ class LacamGuide final : public PlanGuide {
     dist_.reset();
     plan_.clear();
     lns_.clear();
+    drop_search();
     retry_at_ = 0;
     wait_ = backoff_;
     totals_ = Totals{};
@@ -79,6 +95,8 @@ class LacamGuide final : public PlanGuide {
     const int n = int(ctx.current.size());
     if (!std::equal(ctx.goals.begin(), ctx.goals.end(), instance_.goals.begin(),
                     instance_.goals.end())) {  // new goals (lifelong): the guide is void
+      if (search_) ++totals_.dropped;
+      drop_search();  // (before the tables it searches with go)
       instance_.goals.assign(ctx.goals.begin(), ctx.goals.end());
       dist_.reset();
       lns_.clear();
@@ -101,8 +119,29 @@ class LacamGuide final : public PlanGuide {
     }
     const Budget capped = reserved(budget);
     int rounds = passes_;
-    if (plan_.empty()) {
-      if (ctx.t < retry_at_ || !search(ctx, capped)) return false;
+    if (plan_.empty() && search_) {  // a search spread over the steps of a kept window
+      const int j = ctx.t - search_t0_;
+      if (j < 1 || j > steps_ ||
+          !std::equal(ctx.current.begin(), ctx.current.end(),
+                      kept_[size_t(std::clamp(j, 0, steps_))].begin())) {
+        ++totals_.dropped;  // the window was left (a fallback step, a failed merge)
+        drop_search();
+        return false;
+      }
+      if (j < steps_) {
+        advance_search(j, capped);
+        ++totals_.kept_steps;
+        for (int a = 0; a < n; ++a) {
+          auto row = paths.row(a);
+          for (int k = 0; k <= ctx.horizon; ++k)
+            row[size_t(k)] = kept_[size_t(std::min(j + k, steps_))][size_t(a)];
+        }
+        return true;
+      }
+      if (!take_search(ctx)) return false;  // where the window ends: its plan, or none
+      rounds = initial_passes_;
+    } else if (plan_.empty()) {
+      if (search_steps_ != 0 || ctx.t < retry_at_ || !search(ctx, capped)) return false;
       rounds = initial_passes_;
     }
     for (int r = 0; r < rounds && !capped.expired(); ++r) improve(ctx, r, capped);
@@ -115,6 +154,32 @@ class LacamGuide final : public PlanGuide {
     return true;
   }
 
+  // Starts a spread search (search_steps != 0) on a step the stages planned, when there is no
+  // guide, none is being searched and the back-off has passed: the window's first k + 1 rows are
+  // kept (k = search_steps, at most H) and the search starts from row k with its first share.
+  void planned(const StageContext& ctx, const PathTable& paths, const Budget& budget) override {
+    if (search_steps_ == 0 || !plan_.empty() || search_ || ctx.t < retry_at_) return;
+    const int n = int(ctx.current.size());
+    steps_ = search_steps_ < 0 ? ctx.horizon : std::min(search_steps_, ctx.horizon);
+    kept_.resize(size_t(steps_) + 1);
+    for (int k = 0; k <= steps_; ++k) {
+      kept_[size_t(k)].resize(size_t(n));
+      for (int a = 0; a < n; ++a) kept_[size_t(k)][size_t(a)] = paths.row(a)[size_t(k)];
+    }
+    ++totals_.searches;
+    if (!dist_) dist_ = std::make_shared<DistanceTable>(*instance_.grid, instance_.goals);
+    search_instance_.grid = instance_.grid;
+    search_instance_.goals = instance_.goals;
+    search_instance_.starts = kept_[size_t(steps_)];
+    search_t0_ = ctx.t;
+    share_ = (int64_t(max_nodes_) + steps_ - 1) / steps_;
+    // Keyed by the step it starts on, as search() is.
+    search_ = std::make_unique<baselines::LacamSearch>(
+        search_instance_, options_, counter_hash(seed_, 0, uint64_t(ctx.t), RngPurpose::lacam, 11),
+        dist_);
+    advance_search(0, reserved(budget));
+  }
+
   Json stats() const override {
     Json j = Json::object();
     j["searches"] = totals_.searches;
@@ -125,6 +190,9 @@ class LacamGuide final : public PlanGuide {
     j["lns_improvements"] = totals_.improvements;
     j["first_soc"] = totals_.first_soc;
     j["soc_saved"] = totals_.saved;
+    j["kept_steps"] = totals_.kept_steps;
+    j["searches_dropped"] = totals_.dropped;
+    j["search_nodes"] = totals_.search_nodes;
     return j;
   }
 
@@ -149,17 +217,58 @@ class LacamGuide final : public PlanGuide {
         instance_, options_, counter_hash(seed_, 0, uint64_t(ctx.t), RngPurpose::lacam, 11), dist_);
     Observer quiet;
     PlanResult r = lacam.run(b, quiet);
+    totals_.search_nodes +=
+        r.stats.value("iterations", int64_t{0}) + r.stats.value("refine_iterations", int64_t{0});
     if (r.status != Status::solved) {
-      ++totals_.searches_failed;
-      retry_at_ = ctx.t + wait_;
-      wait_ = wait_ >= (1 << 20) ? wait_ : 2 * wait_;
+      fail(ctx);
       return false;
     }
-    plan_ = LnsRefiner::to_paths(instance_, r.solution);
+    set_plan(LnsRefiner::to_paths(instance_, r.solution));
+    return true;
+  }
+
+  // The spread search's share of step j of its window: its node count brought to (j + 1)
+  // shares (a share the deadline cut is made up on the next step), inside `budget`.
+  void advance_search(int j, const Budget& budget) {
+    Budget b = budget;
+    b.with_max_nodes(std::min<int64_t>(max_nodes_, share_ * (j + 1)));
+    Observer quiet;
+    const int64_t before = search_->nodes_used();
+    search_->advance(b, quiet);
+    totals_.search_nodes += search_->nodes_used() - before;
+  }
+
+  // Where the kept window ends (C_t is its last row, where the search started): the search's
+  // best plan becomes the guide; without one the back-off starts.
+  bool take_search(const StageContext& ctx) {
+    const Solution& sol = search_->incumbent();
+    if (sol.empty()) {
+      fail(ctx);
+      drop_search();
+      return false;
+    }
+    set_plan(LnsRefiner::to_paths(search_instance_, sol));
+    drop_search();
+    return true;
+  }
+
+  void drop_search() {
+    search_.reset();
+    kept_.clear();
+    steps_ = 0;
+  }
+
+  void fail(const StageContext& ctx) {
+    ++totals_.searches_failed;
+    retry_at_ = ctx.t + wait_;
+    wait_ = wait_ >= (1 << 20) ? wait_ : 2 * wait_;
+  }
+
+  void set_plan(std::vector<Path>&& plan) {
+    plan_ = std::move(plan);
     int64_t soc = 0;
     for (const Path& p : plan_) soc += LnsRefiner::cost(p);
     if (totals_.first_soc < 0) totals_.first_soc = soc;
-    return true;
   }
 
   // One LNS round over the rest of the guide (from C_t): `refiners_` passes from the same plan
@@ -195,6 +304,7 @@ class LacamGuide final : public PlanGuide {
   int max_subset_ = 30;
   int max_subsets_ = 8;
   int backoff_ = 8;
+  int search_steps_ = -1;
   baselines::LacamOptions options_;  // LaCAM's defaults: the first solution
 
   // Run state.
@@ -205,6 +315,14 @@ class LacamGuide final : public PlanGuide {
   std::vector<LnsRefiner::Outcome> outcomes_;
   int retry_at_ = 0;
   int wait_ = 8;
+  // The spread search (search_steps != 0): started on step search_t0_ from kept_[steps_] (the
+  // end of that step's window, kept_[k] = the configuration k steps on), share_ nodes a step.
+  Instance search_instance_;  // starts = kept_[steps_]; the search holds a pointer to it
+  std::unique_ptr<baselines::LacamSearch> search_;
+  std::vector<Config> kept_;
+  int steps_ = 0;
+  int search_t0_ = 0;
+  int64_t share_ = 0;
   struct Totals {
     int64_t searches = 0;
     int64_t searches_failed = 0;
@@ -213,7 +331,10 @@ class LacamGuide final : public PlanGuide {
     int64_t rounds = 0;
     int64_t improvements = 0;
     int64_t first_soc = -1;
-    int64_t saved = 0;  // SOC the LNS removed from the guides
+    int64_t saved = 0;         // SOC the LNS removed from the guides
+    int64_t kept_steps = 0;    // steps that executed a spread search's kept window
+    int64_t dropped = 0;       // spread searches dropped: their window was left, new goals
+    int64_t search_nodes = 0;  // search iterations and LNS subsets, over all searches
   } totals_;
 };
 
@@ -232,8 +353,6 @@ MAPFBENCH_REGISTER(PlanGuide, LacamGuide, "lacam",
 MAPFBENCH_REGISTER(PlanGuide, LacamGuide, "lacam_star",
                    "as `lacam`, the guide found by anytime LaCAM* (lacam_star's options) within "
                    "the node budget",
-                   {"anytime", "true"}, {"scatter", "true"}, {"pibt_runs", "10"},
-                   {"random_insert_prob", "0.01"}, {"refine", "true"}, {"refine_max_subset", "8"},
-                   {"priority_divisor", "10000"})
+                   baselines::LacamOptions::star_defaults({{"refine_max_subset", "8"}}))
 
 }  // namespace mapfbench::fhhf
