@@ -6,16 +6,18 @@
 // sees to the end, where stages 1-5 see H steps. A guide that does not fit its budget is absent
 // (the stages plan) and tried again after a back-off.
 //
-// The search is spread over several steps (`search_steps`, the horizon by default), so that it
-// fits a per-step time limit: on a step the stages planned, the guide keeps that step's window
-// (conflict-free, H steps) and starts the search from the window's end configuration; the next
-// steps execute the kept window unchanged and each continues the search (LacamSearch::advance)
-// with its share of the node budget in what is left of the step. Where the window ends the
-// search's best plan takes over, or, with none, the search is dropped and the back-off starts.
+// The search is spread over several steps (`search_steps`, 4), so that it fits a per-step time
+// limit and no step pays for all of it: on a step the stages planned, the guide keeps the first k
+// steps of that step's window (conflict-free) and starts the search from the configuration k
+// steps on; the next steps execute the kept stretch unchanged and each continues the search
+// (LacamSearch::advance) with its share of the node budget in what is left of the step. Where the
+// stretch ends the search's best plan takes over; with none, a search the deadline cut is tried
+// again over twice the steps (up to H), otherwise it is dropped and the back-off starts.
 #include <algorithm>
 #include <chrono>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "baselines/lacam/lacam_search.hpp"
@@ -64,12 +66,18 @@ class LacamGuide final : public PlanGuide {
         "search (so a map where the guide never fits pays its budget a few times only)",
         at_least(1));
     search_steps_ = params.get<int>(
-        "search_steps", -1,
+        "search_steps", 4,
         "steps one search is spread over (-1: the horizon H): on a step the stages planned, the "
-        "search starts from the end of its window, which the next steps execute unchanged, each "
-        "continuing the search with max_nodes / search_steps more iterations inside what is left "
-        "of the step; its plan takes over where the window ends (at most H steps on). 0: the "
-        "whole search on one step, from where the agents stand (no window kept)",
+        "search starts from the end of its first search_steps steps, which the next steps "
+        "execute unchanged, each continuing the search with max_nodes / search_steps more "
+        "iterations inside what is left of the step; its plan takes over where that stretch "
+        "ends. 0: the whole search on one step, from where the agents stand (no window kept)",
+        at_least(-1));
+    max_search_steps_ = params.get<int>(
+        "max_search_steps", -1,
+        "a spread search that ends without a plan after the step's deadline cut its share (a "
+        "per-step time limit) is retried at once over twice as many steps, up to this many (-1: "
+        "the horizon H); at the most, or when its node budget ran out, the back-off starts",
         at_least(-1));
     // The search's own options (LacamOptions, as `lacam` and `lacam_star` read them): LaCAM's
     // first solution by default; `refiners` and `refine_max_subset` also shape the guide's LNS.
@@ -86,12 +94,46 @@ class LacamGuide final : public PlanGuide {
     plan_.clear();
     lns_.clear();
     drop_search();
+    span_ = 0;
     retry_at_ = 0;
     wait_ = backoff_;
+    overshoot_ms_ = 0;
     totals_ = Totals{};
   }
 
   bool window(const StageContext& ctx, PathTable& paths, const Budget& budget) override {
+    const bool given = guide_window(ctx, paths, budget);
+    overshot();
+    return given;
+  }
+
+  // Starts a spread search (search_steps != 0) on a step the stages planned, when there is no
+  // guide, none is being searched and the back-off has passed: the window's first k + 1 rows are
+  // kept (k = search_steps, at most H) and the search starts from row k with its first share.
+  void planned(const StageContext& ctx, const PathTable& paths, const Budget& budget) override {
+    start_search(ctx, paths, budget);
+    overshot();
+  }
+
+  Json stats() const override {
+    Json j = Json::object();
+    j["searches"] = totals_.searches;
+    j["searches_failed"] = totals_.searches_failed;
+    j["abandoned"] = totals_.abandoned;
+    j["guided_steps"] = totals_.guided_steps;
+    j["lns_rounds"] = totals_.rounds;
+    j["lns_improvements"] = totals_.improvements;
+    j["first_soc"] = totals_.first_soc;
+    j["soc_saved"] = totals_.saved;
+    j["kept_steps"] = totals_.kept_steps;
+    j["searches_dropped"] = totals_.dropped;
+    j["search_nodes"] = totals_.search_nodes;
+    j["span_doublings"] = totals_.span_doublings;
+    return j;
+  }
+
+ private:
+  bool guide_window(const StageContext& ctx, PathTable& paths, const Budget& budget) {
     const int n = int(ctx.current.size());
     if (!std::equal(ctx.goals.begin(), ctx.goals.end(), instance_.goals.begin(),
                     instance_.goals.end())) {  // new goals (lifelong): the guide is void
@@ -154,13 +196,12 @@ class LacamGuide final : public PlanGuide {
     return true;
   }
 
-  // Starts a spread search (search_steps != 0) on a step the stages planned, when there is no
-  // guide, none is being searched and the back-off has passed: the window's first k + 1 rows are
-  // kept (k = search_steps, at most H) and the search starts from row k with its first share.
-  void planned(const StageContext& ctx, const PathTable& paths, const Budget& budget) override {
+  void start_search(const StageContext& ctx, const PathTable& paths, const Budget& budget) {
     if (search_steps_ == 0 || !plan_.empty() || search_ || ctx.t < retry_at_) return;
     const int n = int(ctx.current.size());
-    steps_ = search_steps_ < 0 ? ctx.horizon : std::min(search_steps_, ctx.horizon);
+    if (span_ == 0) span_ = search_steps_ < 0 ? ctx.horizon : search_steps_;
+    steps_ = std::min(span_, ctx.horizon);
+    deadline_cut_ = false;
     kept_.resize(size_t(steps_) + 1);
     for (int k = 0; k <= steps_; ++k) {
       kept_[size_t(k)].resize(size_t(n));
@@ -180,31 +221,27 @@ class LacamGuide final : public PlanGuide {
     advance_search(0, reserved(budget));
   }
 
-  Json stats() const override {
-    Json j = Json::object();
-    j["searches"] = totals_.searches;
-    j["searches_failed"] = totals_.searches_failed;
-    j["abandoned"] = totals_.abandoned;
-    j["guided_steps"] = totals_.guided_steps;
-    j["lns_rounds"] = totals_.rounds;
-    j["lns_improvements"] = totals_.improvements;
-    j["first_soc"] = totals_.first_soc;
-    j["soc_saved"] = totals_.saved;
-    j["kept_steps"] = totals_.kept_steps;
-    j["searches_dropped"] = totals_.dropped;
-    j["search_nodes"] = totals_.search_nodes;
-    return j;
-  }
-
- private:
   // The step's budget with the stage reserve kept (under a per-step time limit the merge and a
   // fallback must still fit); without one, the run's deadline only.
-  static Budget reserved(const Budget& budget) {
+  // Its work stops in units (a search iteration, an LNS subset) that can run past the deadline,
+  // so the deadline is also pulled in by how far the guide's last calls overshot it (a decaying
+  // maximum, see overshot()). Clock-dependent only under a step time limit.
+  Budget reserved(const Budget& budget) {
     Budget b = budget;
-    if (const auto d = b.deadline(); d && b.has_step_time_limit())
-      b.with_deadline(*d - std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double, std::milli>(stage_reserve_ms(b))));
+    guard_ = std::nullopt;
+    if (const auto d = b.deadline(); d && b.has_step_time_limit()) {
+      guard_ =
+          *d - std::chrono::duration_cast<Clock::duration>(
+                   std::chrono::duration<double, std::milli>(stage_reserve_ms(b) + overshoot_ms_));
+      b.with_deadline(*guard_);
+    }
     return b;
+  }
+  void overshot() {
+    if (!guard_) return;
+    const double over = std::chrono::duration<double, std::milli>(Clock::now() - *guard_).count();
+    overshoot_ms_ = std::max(0.0, std::max(over, 0.8 * overshoot_ms_));
+    guard_ = std::nullopt;
   }
 
   bool search(const StageContext& ctx, const Budget& budget) {
@@ -234,8 +271,9 @@ class LacamGuide final : public PlanGuide {
     b.with_max_nodes(std::min<int64_t>(max_nodes_, share_ * (j + 1)));
     Observer quiet;
     const int64_t before = search_->nodes_used();
-    search_->advance(b, quiet);
+    const bool more = search_->advance(b, quiet);
     totals_.search_nodes += search_->nodes_used() - before;
+    if (more && search_->nodes_used() < b.max_nodes()) deadline_cut_ = true;
   }
 
   // Where the kept window ends (C_t is its last row, where the search started): the search's
@@ -243,7 +281,13 @@ class LacamGuide final : public PlanGuide {
   bool take_search(const StageContext& ctx) {
     const Solution& sol = search_->incumbent();
     if (sol.empty()) {
-      fail(ctx);
+      const int most = max_search_steps_ < 0 ? ctx.horizon : std::max(1, max_search_steps_);
+      if (deadline_cut_ && steps_ < most) {  // time, not nodes, was short: a longer stretch
+        ++totals_.span_doublings;
+        span_ = std::min(2 * steps_, most);
+      } else {
+        fail(ctx);
+      }
       drop_search();
       return false;
     }
@@ -304,7 +348,8 @@ class LacamGuide final : public PlanGuide {
   int max_subset_ = 30;
   int max_subsets_ = 8;
   int backoff_ = 8;
-  int search_steps_ = -1;
+  int search_steps_ = 4;
+  int max_search_steps_ = -1;
   baselines::LacamOptions options_;  // LaCAM's defaults: the first solution
 
   // Run state.
@@ -323,6 +368,11 @@ class LacamGuide final : public PlanGuide {
   int steps_ = 0;
   int search_t0_ = 0;
   int64_t share_ = 0;
+  // Under a step time limit: this call's deadline, and how far recent calls ran past theirs.
+  std::optional<Clock::time_point> guard_;
+  double overshoot_ms_ = 0;
+  int span_ = 0;               // the next search's steps (0: search_steps, not yet resolved)
+  bool deadline_cut_ = false;  // a share of this search stopped at the step's deadline
   struct Totals {
     int64_t searches = 0;
     int64_t searches_failed = 0;
@@ -331,10 +381,11 @@ class LacamGuide final : public PlanGuide {
     int64_t rounds = 0;
     int64_t improvements = 0;
     int64_t first_soc = -1;
-    int64_t saved = 0;         // SOC the LNS removed from the guides
-    int64_t kept_steps = 0;    // steps that executed a spread search's kept window
-    int64_t dropped = 0;       // spread searches dropped: their window was left, new goals
-    int64_t search_nodes = 0;  // search iterations and LNS subsets, over all searches
+    int64_t saved = 0;           // SOC the LNS removed from the guides
+    int64_t kept_steps = 0;      // steps that executed a spread search's kept window
+    int64_t dropped = 0;         // spread searches dropped: their window was left, new goals
+    int64_t search_nodes = 0;    // search iterations and LNS subsets, over all searches
+    int64_t span_doublings = 0;  // searches retried over twice the steps (max_search_steps)
   } totals_;
 };
 

@@ -6,6 +6,8 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <chrono>
+#include <vector>
 
 #include "mapfbench/metrics.hpp"
 #include "planners/fhhf/plan_guide.hpp"
@@ -99,7 +101,7 @@ TEST(FhhfGuide, SolvesValidlyAndTheSameAtOneAndTwoThreads) {
   const Json g = one.stats["guide"];
   EXPECT_EQ(g["searches"].get<int64_t>(), 1);
   EXPECT_EQ(g["searches_dropped"].get<int64_t>(), 0);
-  EXPECT_EQ(g["kept_steps"].get<int64_t>(), 9);  // H = 10: the search's first share on step t0
+  EXPECT_EQ(g["kept_steps"].get<int64_t>(), 3);  // search_steps 4: the first share on step t0
   EXPECT_GT(g["guided_steps"].get<int64_t>(), 0);
   EXPECT_EQ(one.stats["guided_steps"].get<int64_t>(),
             g["kept_steps"].get<int64_t>() + g["guided_steps"].get<int64_t>());
@@ -126,7 +128,7 @@ TEST(LacamGuide, SpreadSearchKeepsTheWindowThenItsPlanTakesOver) {
   paths.resize(inst.num_agents(), h);
   for (int a = 0; a < inst.num_agents(); ++a)
     for (int k = 0; k <= h; ++k) window.row(a)[size_t(k)] = first.solution[size_t(k)][size_t(a)];
-  auto guide = make_guide("lacam", {{"max_nodes", "120"}});
+  auto guide = make_guide("lacam", {{"max_nodes", "120"}, {"search_steps", "-1"}});
   guide->begin_run(inst);
   TransitionChecker checker(*inst.grid);
   Config current = inst.starts, from(current.size()), to(current.size());
@@ -170,6 +172,43 @@ TEST(LacamGuide, SpreadSearchKeepsTheWindowThenItsPlanTakesOver) {
   EXPECT_LE(s["search_nodes"].get<int64_t>(), 120);
 }
 
+// Shares the deadline cut (here a deadline already passed: no node at all) and no plan where the
+// stretch ends: the search is tried again at once over twice the steps, 2 -> 4 -> 8; at
+// max_search_steps it fails and the back-off starts.
+TEST(LacamGuide, ASearchTheDeadlineCutIsRetriedOverTwiceTheSteps) {
+  const Instance inst = random_instance(16, 16, 0.1, 20, 7);
+  DistanceOracle dist(*inst.grid, inst.goals);
+  const int h = 10;
+  PathTable paths;
+  paths.resize(inst.num_agents(), h);
+  for (int a = 0; a < inst.num_agents(); ++a)
+    for (int k = 0; k <= h; ++k) paths.row(a)[size_t(k)] = inst.starts[size_t(a)];  // all wait
+  auto guide = make_guide("lacam", {{"search_steps", "2"}, {"max_search_steps", "8"}});
+  guide->begin_run(inst);
+  Budget late = Budget::unlimited();
+  late.with_deadline(Clock::now() - std::chrono::seconds(1));
+  StageContext ctx{inst.grid.get(), inst.goals, inst.starts, &dist, {}, h, 0, 0, nullptr};
+  PathTable out;
+  out.resize(inst.num_agents(), h);
+  std::vector<int> spans;
+  for (int t = 0; t < 40; ++t) {
+    ctx.t = t;
+    if (!guide->window(ctx, out, late)) {
+      const int64_t before = guide->stats()["searches"].get<int64_t>();
+      guide->planned(ctx, paths, late);
+      if (guide->stats()["searches"].get<int64_t>() > before) spans.push_back(t);
+    }
+  }
+  const Json s = guide->stats();
+  // Spans 2, 4, 8 (ending on steps 2, 6, 14); the third fails at the most, the back-off (8
+  // steps) holds the next to step 22 (span 8 again, failing on step 30).
+  EXPECT_EQ(spans, (std::vector<int>{0, 2, 6, 22}));
+  EXPECT_EQ(s["span_doublings"].get<int64_t>(), 2);
+  EXPECT_EQ(s["searches_failed"].get<int64_t>(), 2);
+  EXPECT_EQ(s["search_nodes"].get<int64_t>(), 0);
+  EXPECT_EQ(s["kept_steps"].get<int64_t>(), 1 + 3 + 7 + 7);
+}
+
 // Leaving the kept window (here: a step elsewhere) drops the search; nothing is guided.
 TEST(LacamGuide, LeavingTheKeptWindowDropsTheSearch) {
   const Instance inst = random_instance(24, 24, 0.15, 40, 6);
@@ -206,7 +245,8 @@ TEST(LacamGuide, LeavingTheKeptWindowDropsTheSearch) {
 // executes the windows it kept, see SpreadSearchThatFindsNothingKeepsTheRunValid.)
 TEST(FhhfGuide, AGuideThatDoesNotFitItsNodeBudgetIsAbsent) {
   const Instance inst = random_instance(32, 32, 0.1, 150, 2);
-  const auto without = run_fhhf(inst, {{"horizon", "10"}}, 1, Budget::seconds(60), "fhhf_plus");
+  const auto without =
+      run_fhhf(inst, {{"horizon", "10"}, {"guide", "none"}}, 1, Budget::seconds(60), "fhhf_plus");
   const auto with = run_fhhf(inst,
                              {{"horizon", "10"},
                               {"guide", "lacam_star"},
@@ -289,7 +329,8 @@ TEST(FhhfGuide, BeatsTheWindowInACrowd) {
   int64_t soc_window = 0, soc_guided = 0;
   for (uint64_t seed : {31u, 32u, 33u}) {
     const Instance inst = random_instance(16, 16, 0.1, 75, seed);
-    const auto window = run_fhhf(inst, {{"horizon", "5"}}, seed, Budget::seconds(60), "fhhf_plus");
+    const auto window = run_fhhf(inst, {{"horizon", "5"}, {"guide", "none"}}, seed,
+                                 Budget::seconds(60), "fhhf_plus");
     const auto guided = run_fhhf(inst, {{"horizon", "5"}, {"guide", "lacam_star"}}, seed,
                                  Budget::seconds(60), "fhhf_plus");
     ASSERT_EQ(window.result.status, Status::solved) << window.result.message;
