@@ -3,8 +3,9 @@
 # fhhf_plus, then with one of them undone (no refinement, the paper's PIBT resolver, H = 10), the
 # earlier defaults (H = 20, 32 refinement iterations per step), and with the LaCAM group resolver
 # added between prioritized planning and PIBT, and without the horizon ramp (every step, the
-# first too, plans 25 steps), and with the `lacam_star` guide (a whole plan past the horizon).
-# Scenarios random-1..3: 3 instances x 9 = 27 runs (fhhf itself: quality-random-64.yaml).
+# first too, plans 25 steps), and without the `lacam_star` guide (a whole plan past the horizon,
+# a default since 2026-12-17) or with its search on one step instead of spread over several.
+# Scenarios random-1..3: 3 instances x 10 = 30 runs (fhhf itself: quality-random-64.yaml).
 include: quality-common.yaml
 name: quality-ablation-random-64
 maps: ['${MAPF_BENCH_DIR}/maps/random-64-64-10.map']
@@ -35,5 +36,8 @@ planners:
     params: {resolver.second: first_then, resolver.second.first: lacam,
              resolver.second.second: pibt}
   - planner: fhhf_plus
-    label: 'fhhf_plus-guide'
-    params: {guide: lacam_star}
+    label: 'fhhf_plus-no_guide'
+    params: {guide: none}
+  - planner: fhhf_plus
+    label: 'fhhf_plus-one_step_guide'
+    params: {guide.search_steps: 0}

@@ -129,6 +129,7 @@ class LacamGuide final : public PlanGuide {
     j["searches_dropped"] = totals_.dropped;
     j["search_nodes"] = totals_.search_nodes;
     j["span_doublings"] = totals_.span_doublings;
+    j["goal_changes"] = totals_.goal_changes;
     return j;
   }
 
@@ -143,7 +144,11 @@ class LacamGuide final : public PlanGuide {
       dist_.reset();
       lns_.clear();
       plan_.clear();
-      retry_at_ = 0;
+      // The next search waits `backoff` steps with the goals unchanged: in a lifelong run they
+      // change every few steps, and a plan to goals about to change is not worth its search
+      // (each would also build a distance table per agent).
+      retry_at_ = ctx.t + backoff_;
+      ++totals_.goal_changes;
     }
     instance_.starts.assign(ctx.current.begin(), ctx.current.end());
     // Still valid when the last step was the one it planned: then it is re-based one step on.
@@ -385,6 +390,7 @@ class LacamGuide final : public PlanGuide {
     int64_t kept_steps = 0;      // steps that executed a spread search's kept window
     int64_t dropped = 0;         // spread searches dropped: their window was left, new goals
     int64_t search_nodes = 0;    // search iterations and LNS subsets, over all searches
+    int64_t goal_changes = 0;    // steps on which new goals voided the guide or its search
     int64_t span_doublings = 0;  // searches retried over twice the steps (max_search_steps)
   } totals_;
 };

@@ -320,7 +320,8 @@ TEST(FhhfGuide, NewGoalsDropTheSearchAndTheGuide) {
   EXPECT_EQ(planner->current(), third);
   const Json g = planner->stats()["guide"];
   EXPECT_GE(g["searches_dropped"].get<int64_t>(), 1);
-  EXPECT_GE(g["searches"].get<int64_t>(), 2);  // a new search for the new goals
+  EXPECT_GE(g["searches"].get<int64_t>(), 2);  // a new search for the new goals, after a wait
+  EXPECT_EQ(g["goal_changes"].get<int64_t>(), 2);
 }
 
 // A crowd on a small map (a third of the cells taken) and a short window: the agents' detours and
