@@ -3,8 +3,8 @@
 # fhhf_plus, then with one of them undone (no refinement, the paper's PIBT resolver, H = 10), the
 # earlier defaults (H = 20, 32 refinement iterations per step), and with the LaCAM group resolver
 # added between prioritized planning and PIBT, and without the horizon ramp (every step, the
-# first too, plans 25 steps), and without the `lacam_star` guide (a whole plan past the horizon,
-# a default since 2026-12-17) or with its search on one step instead of spread over several.
+# first too, plans 25 steps), and with the `lacam_star` guide (a whole plan past the horizon), its
+# search spread over several steps (its default) or on one step.
 # Scenarios random-1..3: 3 instances x 10 = 30 runs (fhhf itself: quality-warehouse.yaml).
 include: quality-common.yaml
 name: quality-ablation-warehouse
@@ -36,8 +36,8 @@ planners:
     params: {resolver.second: first_then, resolver.second.first: lacam,
              resolver.second.second: pibt}
   - planner: fhhf_plus
-    label: 'fhhf_plus-no_guide'
-    params: {guide: none}
+    label: 'fhhf_plus-guide'
+    params: {guide: lacam_star}
   - planner: fhhf_plus
     label: 'fhhf_plus-one_step_guide'
-    params: {guide.search_steps: 0}
+    params: {guide: lacam_star, guide.search_steps: 0}

@@ -760,15 +760,13 @@ MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf",
 // The horizon ramps up from 2 (2, 4, 8, 16, 25 over the first five steps, no refinement before
 // 25): the first action no longer waits for 25-step plans of every agent (warehouse N = 900:
 // TNBE about 250 -> 50 ms, SOC/LB 1.0091 -> 1.0093 on random-1).
-// The `lacam_star` guide (a whole plan past the horizon, its search spread over the steps of a
-// kept window, lacam_guide.cpp): SOC/LB on random-32-32-10 N = 300 1.55 -> 1.35, warehouse N =
-// 900 1.0096 -> 1.003, and under a 100 ms step limit there too (1.0093 -> 1.0045, random-1).
+// The `lacam_star` guide (lacam_guide.cpp) is not a default: with it every bar of
+// docs/quality.md is met but maze-128-128-10 N = 1000, where its per-step LNS (space-time A* along
+// long maze paths) takes up to 34 s a step and the run does not end in 120 s.
 MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf_plus",
                    "FHHF, H = 25 (ramped up from 2 over the first steps), prioritized then PIBT "
-                   "group resolver, windowed LNS refinement (128 iterations per step), the "
-                   "lacam_star guide past the horizon",
+                   "group resolver, windowed LNS refinement (128 iterations per step)",
                    {"horizon", "25"}, {"ramp_horizon", "2"}, {"resolver", "first_then"},
-                   {"refiner", "window_lns"}, {"refiner.iterations", "128"},
-                   {"guide", "lacam_star"})
+                   {"refiner", "window_lns"}, {"refiner.iterations", "128"})
 
 }  // namespace mapfbench::fhhf

@@ -183,8 +183,7 @@ TEST(FhhfPlus, IsFhhfWithTheRefinerAndTheSameAcrossThreadCounts) {
                                      {"resolver", "first_then"},
                                      {"refiner", "window_lns"},
                                      {"refiner.iterations", "128"},
-                                     {"ramp_horizon", "2"},
-                                     {"guide", "lacam_star"}});  // a default since the guide
+                                     {"ramp_horizon", "2"}});
   ASSERT_EQ(one.status, Status::solved) << one.message;
   EXPECT_FALSE(validate(inst, one.solution));
   EXPECT_TRUE(one.solution == two.solution) << "fhhf_plus differs between 1 and 2 threads";
