@@ -67,9 +67,9 @@ LacamOptions LacamOptions::read(Params& p) {
 }
 
 ParamDefaults LacamOptions::star_defaults(const ParamDefaults& over) {
-  static const ParamDefaults kStar = {
-      {"anytime", "true"},           {"scatter", "true"}, {"pibt_runs", "10"},
-      {"random_insert_prob", "0.01"}, {"refine", "true"},  {"priority_divisor", "10000"}};
+  static const ParamDefaults kStar = {{"anytime", "true"}, {"scatter", "true"},
+                                      {"pibt_runs", "10"}, {"random_insert_prob", "0.01"},
+                                      {"refine", "true"},  {"priority_divisor", "10000"}};
   ParamDefaults out = over;
   for (const auto& kv : kStar)
     if (std::none_of(over.begin(), over.end(), [&](const auto& o) { return o.first == kv.first; }))
