@@ -258,6 +258,7 @@ const Config& FhhfPlanner::step(const Budget& budget) {
   ms[kCongestion] = ms_since(t0);
   if (cut_) return finish_step(t0, ms, kLate);
   if (!gave_up) refine_plans(ctx, budget);
+  if (!gave_up) offer_window(ctx, budget);  // a guide may start its search from this window
   ms[kRefine] = ms_since(t0);
   execute_first_step(gave_up);  // ⑥
   ms[kMerge] = ms_since(t0);
@@ -455,6 +456,15 @@ bool FhhfPlanner::follow_guide(const StageContext& ctx, const Budget& budget) {
   std::fill(committed_.begin(), committed_.end(), uint8_t{1});
   ++totals_.guided_steps;
   return true;
+}
+
+// Before ⑥, not in the paper: the step's final window, every agent committed, at the full
+// horizon, handed to the guide (a search spread over the next steps starts from its end).
+void FhhfPlanner::offer_window(const StageContext& ctx, const Budget& budget) {
+  if (horizon_ < full_horizon_ ||
+      !std::all_of(committed_.begin(), committed_.end(), [](uint8_t c) { return c != 0; }))
+    return;
+  guide_->planned(ctx, paths_, budget);
 }
 
 // ⑥ Merge and execute the first step only.
@@ -750,6 +760,9 @@ MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf",
 // The horizon ramps up from 2 (2, 4, 8, 16, 25 over the first five steps, no refinement before
 // 25): the first action no longer waits for 25-step plans of every agent (warehouse N = 900:
 // TNBE about 250 -> 50 ms, SOC/LB 1.0091 -> 1.0093 on random-1).
+// The `lacam_star` guide (lacam_guide.cpp) is not a default: with it every bar of
+// docs/quality.md is met but maze-128-128-10 N = 1000, where its per-step LNS (space-time A* along
+// long maze paths) takes up to 34 s a step and the run does not end in 120 s.
 MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf_plus",
                    "FHHF, H = 25 (ramped up from 2 over the first steps), prioritized then PIBT "
                    "group resolver, windowed LNS refinement (128 iterations per step)",
