@@ -29,7 +29,7 @@ constexpr size_t kReaimOpenMin = 4096;
 // (below it, re-aiming is as cheap), and given up after this many expansions. A query next to
 // the cells an agent's search has closed (an agent pushed off its path) needs a handful.
 constexpr size_t kLocalOpenMin = 32;
-constexpr int kLocalBudget = 96;
+constexpr int kLocalBudget = 768;
 // Landmarks are kept only when the true distances from them exceed Manhattan by more than this
 // factor on average (1.0: empty maps and warehouses; 1.05: Berlin_1_256; 4: mazes).
 constexpr double kLandmarkGain = 1.02;
@@ -50,7 +50,7 @@ int32_t open_g(int32_t v) { return v >= 0 ? v & ~DistanceOracle::kExact : -1; }
 // at a time, and the search leaves nothing behind): a node array, a cell -> node index with
 // generation stamps instead of clearing, a heap, and the candidate answers ("terminals").
 struct LocalScratch {
-  static constexpr uint32_t kSlots = 1024;  // > 4 * kLocalBudget + 1 nodes, at half load
+  static constexpr uint32_t kSlots = 8192;  // > 4 * kLocalBudget + 1 nodes, at half load
   struct Node {
     int32_t cell;
     int32_t g;
@@ -64,7 +64,9 @@ struct LocalScratch {
   };
   std::vector<Node> nodes;
   std::vector<Terminal> terminals;
-  std::vector<uint64_t> heap;  // (f << 32) | (regular << 31) | index: terminals first on ties
+  // (f << 33) | (regular << 32) | ((kMaxG - g) << 20) | index: terminals first on ties, then the
+  // deeper node (it heads straight for the exact cells instead of flooding every tie of f).
+  std::vector<uint64_t> heap;
   std::vector<int32_t> index_cell = std::vector<int32_t>(kSlots);
   std::vector<int32_t> index_node = std::vector<int32_t>(kSlots);
   std::vector<uint32_t> stamp = std::vector<uint32_t>(kSlots, 0);
@@ -93,8 +95,10 @@ struct LocalScratch {
     nodes.push_back({cell, -1, -1, false});
     return index_node[i];
   }
-  void push(int32_t f, bool regular, int32_t index) {
-    heap.push_back((uint64_t(uint32_t(f)) << 32) | (uint64_t(regular) << 31) | uint64_t(index));
+  static constexpr uint32_t kMaxG = 4095;  // > kLocalBudget + 1, the deepest node
+  void push(int32_t f, bool regular, int32_t g, int32_t index) {
+    heap.push_back((uint64_t(uint32_t(f)) << 33) | (uint64_t(regular) << 32) |
+                   (uint64_t(kMaxG - uint32_t(g)) << 20) | uint64_t(index));
     std::push_heap(heap.begin(), heap.end(), std::greater<>{});
   }
 };
@@ -130,14 +134,17 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   if (uint64_t(grid.size()) > kCellMask) throw Error("fhhf distance oracle: map too large");
   x_.resize(size_t(grid.size()));
   y_.resize(size_t(grid.size()));
-  // First table size: a first query explores a band around a path of up to width + height
-  // cells, so 8 (w + h) slots (half load) fit it without growing; clamped to [512, 4096].
-  initial_slots_ = 512;
-  while (initial_slots_ < 8 * size_t(grid.width() + grid.height()) && initial_slots_ < 4096)
-    initial_slots_ *= 2;
+  // First tiles: a first query explores a band around a path of up to width + height cells,
+  // which crosses about (w + h) / 4 tiles, a few wide; clamped to [16, 128].
+  first_tiles_ = uint32_t(std::clamp((grid.width() + grid.height()) / 4, 16, 128));
+  const int32_t tiles_per_row = (grid.width() + 7) / 8;
+  dir_size_ = size_t(tiles_per_row) * size_t((grid.height() + 7) / 8);
+  tile_code_.resize(size_t(grid.size()));
   for (int32_t c = 0; c < grid.size(); ++c) {
     x_[size_t(c)] = grid.x(c);
     y_[size_t(c)] = grid.y(c);
+    const uint32_t tile = uint32_t((grid.y(c) / 8) * tiles_per_row + grid.x(c) / 8);
+    tile_code_[size_t(c)] = (tile << kTileShift) | uint32_t((grid.y(c) % 8) * 8 + grid.x(c) % 8);
   }
   const size_t w1 = size_t(grid.width()) + 1;
   blocked_sum_.assign(w1 * (size_t(grid.height()) + 1), 0);
@@ -168,7 +175,8 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   // search is a BFS (init() then gives a table of its own, e.g. a test forcing the A*).
   if (!bfs_only) {
     build_landmarks(landmarks);
-    slab_base_ = huge_array(slab_, goals.size() * initial_slots_);
+    dir_slab_base_ = huge_array(dir_slab_, goals.size() * dir_size_);
+    tile_slab_base_ = huge_array(tile_slab_, goals.size() * first_tiles_ * kTileCells);
   }
   if (size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes) {
     passable_index_.assign(size_t(grid.size()), -1);
@@ -271,15 +279,19 @@ void DistanceOracle::build_landmarks(int wanted) {
 }
 
 void DistanceOracle::init(int agent, Search& s, int32_t goal) {
-  if (slab_base_ != nullptr) {
-    s.table = slab_base_ + size_t(agent) * initial_slots_;
-    std::fill(s.table, s.table + initial_slots_, Slot{-1, 0});
+  if (dir_slab_base_ != nullptr) {
+    s.dir = dir_slab_base_ + size_t(agent) * dir_size_;
+    std::fill(s.dir, s.dir + dir_size_, 0u);
+    s.tiles = tile_slab_base_ + size_t(agent) * first_tiles_ * kTileCells;
+    s.tile_cap = first_tiles_;
   } else {
-    s.owned.assign(initial_slots_, Slot{-1, 0});
-    s.table = s.owned.data();
+    s.dir_owned.assign(dir_size_, 0u);
+    s.dir = s.dir_owned.data();
+    s.tiles_owned.resize(size_t(first_tiles_) * kTileCells);
+    s.tiles = s.tiles_owned.data();
+    s.tile_cap = first_tiles_;
   }
-  s.mask = uint32_t(initial_slots_ - 1);
-  s.used = 0;
+  s.num_tiles = 0;
   s.open.reserve(256);
   *slot(s, goal) = 0;
   s.open.push_back(pack(0, 0, goal));
@@ -287,41 +299,29 @@ void DistanceOracle::init(int agent, Search& s, int32_t goal) {
   s.goal = goal;
 }
 
-void DistanceOracle::grow(Search& s) {
-  const size_t cap = size_t(s.mask) + 1;
-  std::vector<Slot> fresh(cap * 2, Slot{-1, 0});
-  std::vector<Slot> old_owned = std::move(s.owned);
-  Slot* old = s.table;
-  s.owned = std::move(fresh);
-  s.table = s.owned.data();
-  s.mask = uint32_t(cap * 2 - 1);
-  s.used = 0;
-  for (size_t i = 0; i < cap; ++i)
-    if (old[i].key >= 0) *slot(s, old[i].key) = old[i].val;
+uint32_t DistanceOracle::new_tile(Search& s, uint32_t tile) {
+  if (s.num_tiles == s.tile_cap) own_tiles(s, std::max<size_t>(1, size_t(s.tile_cap) * 2), false);
+  int32_t* values = s.tiles + (size_t(s.num_tiles) << kTileShift);
+  std::fill(values, values + kTileCells, kNew);
+  s.dir[tile] = ++s.num_tiles;
+  return s.num_tiles;
 }
 
-int32_t* DistanceOracle::slot(Search& s, int32_t cell) {
-  if ((s.used + 1) * 2 > s.mask + 1) grow(s);
-  uint32_t i = hash_cell(cell) & s.mask;
-  while (s.table[i].key != cell) {
-    if (s.table[i].key < 0) {
-      s.table[i] = {cell, kNew};
-      ++s.used;
-      break;
-    }
-    i = (i + 1) & s.mask;
+void DistanceOracle::own_tiles(Search& s, size_t capacity, bool with_dir) const {
+  if (with_dir && s.dir_owned.empty()) {
+    s.dir_owned.assign(s.dir, s.dir + dir_size_);
+    s.dir = s.dir_owned.data();
   }
-  return &s.table[i].val;
-}
-
-const int32_t* DistanceOracle::find(const Search& s, int32_t cell) const {
-  if (s.table == nullptr) return nullptr;
-  uint32_t i = hash_cell(cell) & s.mask;
-  while (s.table[i].key != cell) {
-    if (s.table[i].key < 0) return nullptr;
-    i = (i + 1) & s.mask;
+  const size_t used = size_t(s.num_tiles) << kTileShift;
+  if (s.tiles_owned.empty()) {
+    std::vector<int32_t> fresh(capacity << kTileShift);
+    std::copy(s.tiles, s.tiles + used, fresh.begin());
+    s.tiles_owned = std::move(fresh);
+  } else {
+    s.tiles_owned.resize(capacity << kTileShift);
   }
-  return &s.table[i].val;
+  s.tiles = s.tiles_owned.data();
+  s.tile_cap = uint32_t(capacity);
 }
 
 int32_t DistanceOracle::known(const Search& s, int32_t cell) const {
@@ -394,19 +394,19 @@ int32_t DistanceOracle::local_search(Search& s, int32_t cell) {
   };
   auto terminal = [&](int32_t node, int32_t extra, int32_t total) {
     w.terminals.push_back({node, extra, total});
-    w.push(total, false, int32_t(w.terminals.size() - 1));
+    w.push(total, false, 0, int32_t(w.terminals.size() - 1));
   };
   const int32_t start = w.node(cell);
   w.nodes[size_t(start)].g = 0;
-  w.push(heuristic(cell, s.goal), true, start);
+  w.push(heuristic(cell, s.goal), true, 0, start);
   if (int32_t upper; look(cell, upper) < 0 && upper >= 0) terminal(start, -1, upper);
   int expansions = 0;
   while (!w.heap.empty()) {
     std::pop_heap(w.heap.begin(), w.heap.end(), std::greater<>{});
     const uint64_t key = w.heap.back();
     w.heap.pop_back();
-    const int32_t index = int32_t(key & 0x7fffffffu);
-    if (((key >> 31) & 1u) == 0) {
+    const int32_t index = int32_t(key & 0xfffffu);
+    if (((key >> 32) & 1u) == 0) {
       const LocalScratch::Terminal t = w.terminals[size_t(index)];
       s.local_expanded += expansions;
       ++s.local_answers;
@@ -436,7 +436,7 @@ int32_t DistanceOracle::local_search(Search& s, int32_t cell) {
       if (next.g < 0 || g + 1 < next.g) {
         next.g = g + 1;
         next.parent = index;
-        w.push(g + 1 + heuristic(n, s.goal), true, m);
+        w.push(g + 1 + heuristic(n, s.goal), true, g + 1, m);
       }
     }
     if (expansions > kLocalBudget) break;
@@ -447,7 +447,7 @@ int32_t DistanceOracle::local_search(Search& s, int32_t cell) {
 
 int32_t DistanceOracle::peek(int agent, int32_t cell) const {
   const Search& s = searches_[size_t(agent)];
-  const int32_t k = s.table == nullptr && s.bfs == nullptr ? -1 : known(s, cell);
+  const int32_t k = s.dir == nullptr && s.bfs == nullptr ? -1 : known(s, cell);
   return k >= 0 ? k : free_box(cell, goals_[size_t(agent)]);
 }
 
@@ -467,7 +467,7 @@ void DistanceOracle::retarget(Search& s, int32_t target) {
 int32_t DistanceOracle::search(int agent, int32_t cell) {
   Search& s = searches_[size_t(agent)];
   if (s.bfs != nullptr) return bfs_get(agent, s, cell);
-  if (s.table == nullptr) {
+  if (s.dir == nullptr) {
     // Not searched yet: a query with a free rectangle to the goal needs no search (empty maps).
     if (const int32_t d = free_box(cell, goals_[size_t(agent)]); d >= 0) return d;
     if (bfs_first_ && !s.no_bfs) {

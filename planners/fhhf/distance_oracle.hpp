@@ -115,16 +115,15 @@ class DistanceOracle final : public Distances {
   int64_t goal_cache_hits() const;
 
  private:
-  struct Slot {
-    int32_t key;  // cell, -1: empty
-    int32_t val;  // g >= 0 while open (| kExact once proven exact), -2 - g closed, -1 new
-  };
-
-  // One agent's search. Cell -> value in an open-addressing table, so an agent costs memory in
-  // proportion to what it explored, not to the map. The open list is a binary min-heap of
-  // packed keys (f, then deeper g first, then cell), deleted lazily: an entry is stale when the
-  // table's g for its cell differs. The first table of every agent is a slice of one shared
-  // slab (see slab_), later ones are the agent's own vector.
+  // One agent's search. Cell -> value (g >= 0 while open, | kExact once proven exact; -2 - g
+  // closed; -1 new) in tiles of 8 x 8 cells allocated when the search first touches one, found
+  // through a directory with one entry per tile of the map: an agent costs memory in proportion
+  // to what it explored, and a search's neighbours are mostly in the tile it is in (an
+  // open-addressing hash scattered them over the whole table: a quarter of the first step in
+  // its probes). The open list is a binary min-heap of packed keys (f, then deeper g first, then
+  // cell), deleted lazily: an entry is stale when the table's g for its cell differs. The first
+  // directory and tiles of every agent are slices of shared slabs (see dir_slab_), later tiles
+  // the agent's own vector.
   struct Search {
     // Lazy BFS mode; null `bfs`: reverse A* mode. Either bit-parallel in the agent's slices of
     // the shared slabs (small maps, `bits` set): distance per cell of the grid (kUnseen16 = not
@@ -142,10 +141,11 @@ class DistanceOracle final : public Distances {
     int32_t bit_rows[2][2] = {{0, -1}, {0, -1}};
     uint8_t bit_cur = 0;
     uint16_t bit_dist = 0;
-    Slot* table = nullptr;
-    std::vector<Slot> owned;
-    uint32_t mask = 0;
-    uint32_t used = 0;
+    uint32_t* dir = nullptr;   // per tile of the map: 0 none yet, else 1 + its index in `tiles`
+    int32_t* tiles = nullptr;  // kTileCells values per tile
+    uint32_t num_tiles = 0, tile_cap = 0;
+    std::vector<uint32_t> dir_owned;
+    std::vector<int32_t> tiles_owned;
     std::vector<uint64_t> open;
     int32_t target = -1;
     int32_t goal = -1;
@@ -182,9 +182,24 @@ class DistanceOracle final : public Distances {
   // Moves a search out of the shared slabs into vectors of its own (before the goal cache
   // keeps it: the agent's slab slices go to its next search).
   void own_bfs(Search& s) const;
-  int32_t* slot(Search& s, int32_t cell);  // finds or inserts (value -1 = new, never seen)
-  const int32_t* find(const Search& s, int32_t cell) const;
-  void grow(Search& s);
+  // Finds or inserts (value -1 = new, never seen); may move the tiles (earlier pointers dangle).
+  int32_t* slot(Search& s, int32_t cell) {
+    const uint32_t code = tile_code_[size_t(cell)];
+    uint32_t t = s.dir[code >> kTileShift];
+    if (t == 0) t = new_tile(s, code >> kTileShift);
+    return s.tiles + (size_t(t - 1) << kTileShift) + (code & (kTileCells - 1));
+  }
+  const int32_t* find(const Search& s, int32_t cell) const {
+    if (s.dir == nullptr) return nullptr;
+    const uint32_t code = tile_code_[size_t(cell)];
+    const uint32_t t = s.dir[code >> kTileShift];
+    if (t == 0) return nullptr;
+    return s.tiles + (size_t(t - 1) << kTileShift) + (code & (kTileCells - 1));
+  }
+  uint32_t new_tile(Search& s, uint32_t tile);  // allocates a tile of kNew values: 1 + its index
+  // Moves a search's tiles (and with_dir, its directory) out of the shared slabs into vectors
+  // of its own, with room for `capacity` tiles (at least those in use).
+  void own_tiles(Search& s, size_t capacity, bool with_dir) const;
   void retarget(Search& s, int32_t target);
   int32_t known(const Search& s, int32_t cell) const;  // exact without searching, or -1
   // As known, and remembers an open cell it proved exact (one probe next time).
@@ -233,12 +248,19 @@ class DistanceOracle final : public Distances {
   int num_landmarks_ = 0;
   std::vector<uint16_t> landmark_dist_;  // cell-major: the landmarks of one cell side by side
   std::vector<Search> searches_;
-  // Initial tables of all agents, allocated once untouched and advised onto huge pages: on
-  // virtual machines a page fault costs microseconds, and 900 agents x 8 KiB of fresh 4 KiB
-  // pages was a fifth of the first step.
-  std::unique_ptr<Slot[]> slab_;
-  Slot* slab_base_ = nullptr;
-  size_t initial_slots_ = 0;
+  // Tiles: 8 x 8 cells; per cell its tile (high bits) and its place in the tile (low 6 bits).
+  static constexpr uint32_t kTileShift = 6;
+  static constexpr uint32_t kTileCells = uint32_t(1) << kTileShift;
+  std::vector<uint32_t> tile_code_;
+  size_t dir_size_ = 0;  // tiles of the map
+  // Directories and first tiles of all agents, allocated once untouched and advised onto huge
+  // pages: on virtual machines a page fault costs microseconds, and 900 agents x 8 KiB of fresh
+  // 4 KiB pages was a fifth of the first step. Only the tiles a search touches are written.
+  std::unique_ptr<uint32_t[]> dir_slab_;
+  uint32_t* dir_slab_base_ = nullptr;
+  std::unique_ptr<int32_t[]> tile_slab_;
+  int32_t* tile_slab_base_ = nullptr;
+  uint32_t first_tiles_ = 0;  // tiles per agent in tile_slab_
 
   // Lifelong goal changes (distance_oracle_goals.cpp): the cache of searches by goal cell, and
   // the expansions of searches no agent holds any more (so total_expansions stays the work

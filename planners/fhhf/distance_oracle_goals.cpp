@@ -25,8 +25,9 @@ struct DistanceOracle::GoalCache {
   int64_t hits = 0;
 
   static size_t bytes_of(const Search& s) {
-    return s.owned.capacity() * sizeof(Slot) + s.open.capacity() * sizeof(uint64_t) +
-           s.bfs_owned.capacity() * sizeof(uint16_t) + s.frontier.capacity() * sizeof(int32_t);
+    return s.dir_owned.capacity() * sizeof(uint32_t) + s.tiles_owned.capacity() * sizeof(int32_t) +
+           s.open.capacity() * sizeof(uint64_t) + s.bfs_owned.capacity() * sizeof(uint16_t) +
+           s.frontier.capacity() * sizeof(int32_t);
   }
 };
 
@@ -41,14 +42,11 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
   retired_local_answers_ += s.local_answers;
   retired_local_expanded_ += s.local_expanded;
   s.local_answers = s.local_expanded = 0;
-  if ((s.table != nullptr || s.bfs != nullptr) && !cache.by_goal.count(old_goal)) {
+  if ((s.dir != nullptr || s.bfs != nullptr) && !cache.by_goal.count(old_goal)) {
     own_bfs(s);
-    // The agent's first table is a slice of the shared slab, which stays the agent's: a cached
-    // search owns its table.
-    if (s.table != nullptr && s.owned.empty()) {
-      s.owned.assign(s.table, s.table + size_t(s.mask) + 1);
-      s.table = s.owned.data();
-    }
+    // The agent's first directory and tiles are slices of the shared slabs, which stay the
+    // agent's: a cached search owns its tables.
+    if (s.dir != nullptr) own_tiles(s, std::max<size_t>(1, s.num_tiles), true);
     const size_t bytes = GoalCache::bytes_of(s);
     cache.lru.push_front(old_goal);
     cache.by_goal.emplace(old_goal, GoalCache::Entry{std::move(s), cache.lru.begin(), bytes});
@@ -180,8 +178,11 @@ void DistanceOracle::bit_layer(Search& s) {
 }
 
 void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
-  s.table = nullptr;
-  s.owned = {};
+  s.dir = nullptr;
+  s.tiles = nullptr;
+  s.num_tiles = s.tile_cap = 0;
+  s.dir_owned = {};
+  s.tiles_owned = {};
   s.open = {};
   s.exhausted = false;
   s.head = 0;

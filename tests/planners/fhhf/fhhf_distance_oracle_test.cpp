@@ -147,9 +147,11 @@ TEST(FhhfDistanceOracle, GoalChangesStayExact) {
 }
 
 // An agent's reverse A* that has expanded past the switch point is replaced by a lazy BFS
-// (random queries all over the map force it), and its answers stay exact.
+// (random queries all over the map force it), and its answers stay exact. 128 x 128: on a
+// 64 x 64 map some reverse searches close every cell (their queries then cost nothing, there
+// is nothing to switch for) before the random queries push them past the switch point.
 TEST(FhhfDistanceOracle, ExpensiveSearchesBecomeBfsAndStayExact) {
-  const Instance inst = testing::random_instance(64, 64, 0.2, 8, 12);
+  const Instance inst = testing::random_instance(128, 128, 0.2, 8, 12);
   const Grid& g = *inst.grid;
   DistanceOracle oracle(g, inst.goals, 8, /*bfs_first_cells=*/0);
   DistanceTable bfs(g, inst.goals);
