@@ -157,6 +157,7 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   // The BFS mode's index of the passable cells, where every agent's table would fit.
   int32_t passable = 0;
   for (int32_t c = 0; c < grid.size(); ++c) passable += grid.passable(c) ? 1 : 0;
+  all_free_ = passable == grid.size();
   // Every search a BFS from the start: on small maps, and on sparse ones (at most a quarter of
   // the cells passable: orz900d, w_woundedcoast, brc202d), which are corridors where Manhattan
   // steers a reverse A* badly and its first query floods about the disk a BFS settles, at a heap

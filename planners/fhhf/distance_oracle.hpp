@@ -72,6 +72,9 @@ class DistanceOracle final : public Distances {
   // for the common case of the small maps, a cell the agent's bit-parallel BFS has reached
   // (one read: PIBT's rollouts ask thousands per step).
   int32_t get(int agent, int32_t cell) override {
+    // A map without a blocked cell (the empty maps): every distance is Manhattan, every query
+    // one inline subtraction (PIBT's rollouts ask thousands per step there).
+    if (all_free_) return manhattan(cell, goals_[size_t(agent)]);
     const Search& s = searches_[size_t(agent)];
     if (s.bits != nullptr) {
       const uint16_t d = s.bfs[size_t(cell)];
@@ -282,6 +285,7 @@ class DistanceOracle final : public Distances {
   std::unique_ptr<uint64_t[]> bits_slab_;
   uint64_t* bits_slab_base_ = nullptr;
   int32_t passable_count_ = 0;
+  bool all_free_ = false;  // no blocked cell at all: every distance is Manhattan
   bool bfs_allowed_ = false;
   bool bfs_first_ = false;  // every search a BFS (small maps, see kBfsFirstCells)
   bool bit_bfs_ = false;    // and bit-parallel, in the slabs (compact maps, see the constructor)

@@ -89,6 +89,31 @@ class PibtResolver final : public ConflictResolver {
     kernels::PibtPriorities prio;  // by member index
     std::vector<int> order;
   };
+  // s.order by decreasing priority, ties to the lower member index: what a stable sort of
+  // 0, 1, ..., m - 1 gives (PibtPriorities::sort), by insertion from the previous step's order,
+  // which the priorities change little (a stable sort allocated its buffer every step). Large
+  // groups keep the stable sort (insertion is quadratic in the worst case).
+  static void sort_members(Scratch& s, bool fresh) {
+    const int m = int(s.order.size());
+    if (fresh || m > kInsertionSortMax)
+      for (int i = 0; i < m; ++i) s.order[size_t(i)] = i;
+    if (m > kInsertionSortMax) {
+      s.prio.sort(s.order);
+      return;
+    }
+    const std::span<const double> p = s.prio.values();
+    for (int i = 1; i < m; ++i) {
+      const int x = s.order[size_t(i)];
+      int j = i;
+      for (; j > 0; --j) {
+        const int y = s.order[size_t(j - 1)];
+        if (p[size_t(y)] > p[size_t(x)] || (p[size_t(y)] == p[size_t(x)] && y < x)) break;
+        s.order[size_t(j)] = y;
+      }
+      s.order[size_t(j)] = x;
+    }
+  }
+
   // One PIBT rollout of `steps` >= H steps, the first H into s.plan; returns the members'
   // summed goal distance at its end, or -1 if some step within H could not be completed
   // (beyond H the committed agents are not known, so the rollout ignores them). Attempt 0 uses the
@@ -124,8 +149,7 @@ class PibtResolver final : public ConflictResolver {
     auto dist = [&](int i, int32_t c) { return ctx.dist->get(group[size_t(i)], c); };
     for (int k = 0; k < steps; ++k) {
       if (out_of_time(ctx)) return -1;
-      for (int i = 0; i < m; ++i) s.order[size_t(i)] = i;
-      s.prio.sort(s.order);
+      sort_members(s, k == 0);
       std::fill(s.to.begin(), s.to.end(), kernels::PibtKernel::kUndecided);
       const Obstacles obstacles{&committed, k + 1};
       if (!s.kernel->step(s.from, s.to, s.order, dist, ctx.seed, ctx.t + k, obstacles)) return -1;
@@ -141,6 +165,7 @@ class PibtResolver final : public ConflictResolver {
     return score;
   }
 
+  static constexpr int kInsertionSortMax = 128;
   int attempts_;
   int lookahead_;
   bool swap_;
