@@ -41,7 +41,12 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
   Outcome out;
   out.paths = input;
   std::vector<Path>& paths = out.paths;
-  kernels::PathReservationTable table(*inst.grid, paths);
+  if (table_) {
+    table_->reset(paths);
+  } else {
+    table_.emplace(*inst.grid, paths);
+  }
+  kernels::PathReservationTable& table = *table_;
   for (int i = 0; i < n; ++i) table.add(i);
 
   SplitMix64 rng(seed);
@@ -67,7 +72,8 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
     for (int i : subset) remaining_lb += dist_->get(i, inst.starts[size_t(i)]);
     int64_t new_cost = 0;
     int planned = 0;
-    std::vector<Path> kept(static_cast<size_t>(k));
+    std::vector<Path>& kept = kept_;
+    kept.resize(static_cast<size_t>(k));
     for (int s = 0; s < k; ++s) kept[size_t(s)] = std::move(paths[size_t(subset[size_t(s)])]);
     bool ok = true;
     for (int s = 0; s < k; ++s) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "mapfbench/budget.hpp"
@@ -32,6 +33,9 @@ class LnsRefiner {
   Outcome refine(const std::vector<Path>& paths, uint64_t seed, int64_t max_iterations,
                  int max_subset, const Budget& budget);
 
+  // Space-time A* nodes expanded by every pass so far (for measurements).
+  int64_t expansions() const { return astar_.expansions(); }
+
   // Paths (trimmed at each agent's final arrival) <-> configurations.
   static std::vector<Path> to_paths(const Instance& instance, const Solution& solution);
   static Solution to_solution(const std::vector<Path>& paths);
@@ -41,6 +45,9 @@ class LnsRefiner {
   const Instance* instance_;
   DistanceTable* dist_;
   kernels::SpaceTimeAstar astar_;
+  // Reused from pass to pass (reset, not rebuilt: a grid's worth of per-cell lists).
+  std::optional<kernels::PathReservationTable> table_;
+  std::vector<Path> kept_;
 };
 
 }  // namespace mapfbench::baselines

@@ -4,11 +4,42 @@
 #include <algorithm>
 
 namespace mapfbench::kernels {
+namespace {
+
+struct ByTimeThenAgent {
+  template <class V>
+  bool operator()(const V& a, const V& b) const {
+    return a.t != b.t ? a.t < b.t : a.agent < b.agent;
+  }
+};
+
+}  // namespace
+
+void PathReservationTable::reset(const std::vector<Path>& paths) {
+  for (int32_t c : touched_) {
+    visits_[size_t(c)].clear();
+    park_time_[size_t(c)] = kNever;
+    park_agent_[size_t(c)] = kNoAgent;
+    is_touched_[size_t(c)] = 0;
+  }
+  touched_.clear();
+  paths_ = &paths;
+}
 
 void PathReservationTable::add(int agent) {
   const Path& p = (*paths_)[size_t(agent)];
   const int T = int(p.size()) - 1;
-  for (int t = 0; t < T; ++t) visits_[size_t(p[size_t(t)])].push_back({t, agent});
+  for (int t = 0; t < T; ++t) {
+    touch(p[size_t(t)]);
+    auto& list = visits_[size_t(p[size_t(t)])];
+    const Visit v{t, agent};
+    if (list.empty() || ByTimeThenAgent{}(list.back(), v)) {
+      list.push_back(v);  // the common case: later than every visit so far
+    } else {
+      list.insert(std::upper_bound(list.begin(), list.end(), v, ByTimeThenAgent{}), v);
+    }
+  }
+  touch(p.back());
   park_time_[size_t(p.back())] = T;
   park_agent_[size_t(p.back())] = agent;
 }
@@ -18,12 +49,9 @@ void PathReservationTable::remove(int agent) {
   const int T = int(p.size()) - 1;
   for (int t = 0; t < T; ++t) {
     auto& list = visits_[size_t(p[size_t(t)])];
-    auto it = std::find_if(list.begin(), list.end(),
-                           [&](const Visit& v) { return v.t == t && v.agent == agent; });
-    if (it != list.end()) {
-      *it = list.back();
-      list.pop_back();
-    }
+    const Visit v{t, agent};
+    const auto it = std::lower_bound(list.begin(), list.end(), v, ByTimeThenAgent{});
+    if (it != list.end() && it->t == t && it->agent == agent) list.erase(it);
   }
   if (park_agent_[size_t(p.back())] == agent) {
     park_time_[size_t(p.back())] = kNever;

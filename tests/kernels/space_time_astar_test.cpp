@@ -8,11 +8,14 @@
 
 #include <cstdlib>
 #include <optional>
+#include <set>
 #include <utility>
 #include <vector>
 
 #include "mapfbench/distance_table.hpp"
 #include "mapfbench/kernels/horizon_reservation_table.hpp"
+#include "mapfbench/kernels/space_time_closed_set.hpp"
+#include "mapfbench/rng.hpp"
 #include "mapfbench/validator.hpp"
 #include "tests/test_support.hpp"
 
@@ -111,6 +114,115 @@ TEST(SpaceTimeAstar, WindowStopsInFrontOfACommittedAgentAndHonoursItsCap) {
   for (size_t k = 1; k <= 4; ++k) EXPECT_LE(std::abs((*path)[k] - (*path)[k - 1]), 1);
   // With a cap of one node (the start) the window cannot be completed.
   EXPECT_EQ(corridor_window(committed, 4, 1), std::nullopt);
+}
+
+// The goal search's closed set is a set: random (cell, t) against std::set, times in the bit
+// array and beyond it, over several searches (a reset forgets everything before it).
+TEST(SpaceTimeAstar, TheClosedSetIsASetAcrossResets) {
+  const auto grid = testing::grid_from_rows({"..@..@..", "........", "@.....@.", "....@..."});
+  std::vector<int32_t> cells;
+  for (int32_t c = 0; c < grid->size(); ++c)
+    if (grid->passable(c)) cells.push_back(c);
+  kernels::SpaceTimeClosedSet closed;
+  SplitMix64 rng(3);
+  for (int search = 0; search < 6; ++search) {
+    const int max_t = search % 2 == 0 ? 200 : 3 * kernels::SpaceTimeClosedSet::kMaxTimes;
+    closed.reset(*grid, max_t);
+    ASSERT_EQ(closed.times(), kernels::SpaceTimeClosedSet::kMaxTimes);
+    std::set<std::pair<int32_t, int>> truth;
+    for (int k = 0; k < 4000; ++k) {
+      const int32_t c = cells[size_t(rng.below(cells.size()))];
+      const int t = int(rng.below(uint64_t(max_t) + 1));
+      ASSERT_EQ(closed.contains(c, t), truth.count({c, t}) == 1);
+      ASSERT_EQ(closed.insert(c, t), truth.insert({c, t}).second) << c << " " << t;
+      ASSERT_TRUE(closed.contains(c, t));
+    }
+    for (int32_t c : cells) {
+      for (int t = 0; t <= max_t; t += 7) {
+        ASSERT_EQ(closed.contains(c, t), truth.count({c, t}) == 1);
+      }
+    }
+    if (max_t >= closed.times()) {
+      EXPECT_GT(closed.overflow_size(), 0u);
+    }
+  }
+}
+
+// The earliest arrival on `goal`, from `start`, at a time from which the goal stays free, over
+// moves the table allows: breadth-first over (cell, t) up to max_t, the reference plan_to_goal's
+// optimum must meet.
+std::optional<int> earliest_arrival(const Grid& grid, const kernels::PathReservationTable& table,
+                                    int32_t start, int32_t goal, int max_t) {
+  const int free_from = table.free_from(goal);
+  std::vector<bool> here(size_t(grid.size()), false), next(size_t(grid.size()), false);
+  here[size_t(start)] = true;
+  for (int t = 0; t <= max_t; ++t) {
+    if (here[size_t(goal)] && t >= free_from) return t;
+    std::fill(next.begin(), next.end(), false);
+    for (int32_t c = 0; c < grid.size(); ++c) {
+      if (!here[size_t(c)]) continue;
+      if (table.move_free(c, c, t)) next[size_t(c)] = true;
+      for (int32_t u : grid.neighbors(c))
+        if (table.move_free(c, u, t)) next[size_t(u)] = true;
+    }
+    std::swap(here, next);
+  }
+  return std::nullopt;
+}
+
+// Random reserved walks on a 6x6 grid with walls (their last cells distinct), one agent planned
+// between random free cells: plan_to_goal's arrival is the breadth-first optimum, its path moves
+// only where the table allows. Some walks are long (up to 1500 steps, crossing the planned
+// agent's goal late), so the search closes times beyond the closed set's bit array.
+TEST(SpaceTimeAstar, ToGoalFindsTheEarliestArrivalOnRandomReservations) {
+  const auto grid =
+      testing::grid_from_rows({"......", ".@..@.", "......", "..@...", "......", "@....."});
+  std::vector<int32_t> free_cells;
+  for (int32_t c = 0; c < grid->size(); ++c)
+    if (grid->passable(c)) free_cells.push_back(c);
+  SplitMix64 rng(11);
+  kernels::SpaceTimeAstar astar;
+  int found = 0, long_waits = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + int(rng.below(8));
+    std::vector<Path> paths(size_t(n) + 1);
+    std::set<int32_t> ends;
+    const int32_t start = free_cells[size_t(rng.below(free_cells.size()))];
+    int32_t goal = free_cells[size_t(rng.below(free_cells.size()))];
+    for (int a = 1; a <= n; ++a) {
+      Path& p = paths[size_t(a)];
+      do {
+        p = Path{free_cells[size_t(rng.below(free_cells.size()))]};
+        const int len = trial % 5 == 0 && a == 1 ? 1100 + int(rng.below(400)) : int(rng.below(30));
+        for (int k = 0; k < len; ++k) {
+          const auto nb = grid->neighbors(p.back());
+          const uint64_t pick = rng.below(uint64_t(nb.size()) + 1);
+          p.push_back(pick == nb.size() ? p.back() : nb[size_t(pick)]);
+        }
+      } while (ends.count(p.back()) == 1 || p.back() == goal);
+      ends.insert(p.back());
+    }
+    paths[0] = Path{start};
+    kernels::PathReservationTable table(*grid, paths);
+    for (int a = 1; a <= n; ++a) table.add(a);
+    DistanceTable dist(*grid, std::vector<int32_t>{goal});
+    auto d = [&](int32_t c) { return dist.get(0, c); };
+    Path out;
+    const bool ok =
+        astar.plan_to_goal(*grid, start, goal, d, table, 3000, Budget::unlimited(), out);
+    const auto best = earliest_arrival(*grid, table, start, goal, 3000);
+    ASSERT_EQ(ok, best.has_value()) << "trial " << trial;
+    if (!ok) continue;
+    ++found;
+    if (*best >= kernels::SpaceTimeClosedSet::kMaxTimes) ++long_waits;
+    ASSERT_EQ(int(out.size()) - 1, *best) << "trial " << trial;
+    ASSERT_EQ(out.front(), start);
+    ASSERT_EQ(out.back(), goal);
+    for (int t = 0; t + 1 < int(out.size()); ++t)
+      ASSERT_TRUE(table.move_free(out[size_t(t)], out[size_t(t + 1)], t)) << "trial " << trial;
+  }
+  EXPECT_GT(found, 30);
+  EXPECT_GT(long_waits, 0);
 }
 
 }  // namespace

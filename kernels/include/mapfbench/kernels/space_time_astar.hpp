@@ -9,6 +9,10 @@
 // Both close (cell, t) on pop and prefer, among equal f, the deeper node (it commits to one of many
 // equal paths); the window search breaks the remaining ties by a counter hash. The scratch (node
 // arena, open heap, closed set) is reused between searches, so a warm search allocates nothing.
+// The goal search, whose paths are long (hundreds of steps on a maze), keeps its closed set in a
+// per-cell time window (SpaceTimeClosedSet) and its heap entries in 16 bytes (its ties are all
+// equal): the same pops in the same order as with a hash and the general entry, at less memory
+// traffic per expansion.
 #pragma once
 
 #include <algorithm>
@@ -19,6 +23,7 @@
 #include "mapfbench/budget.hpp"
 #include "mapfbench/grid.hpp"
 #include "mapfbench/kernels/path_reservation_table.hpp"
+#include "mapfbench/kernels/space_time_closed_set.hpp"
 #include "mapfbench/kernels/space_time_hash.hpp"
 #include "mapfbench/rng.hpp"
 #include "mapfbench/solution.hpp"
@@ -56,6 +61,9 @@ class SpaceTimeAstar {
     trace(out);
     return true;
   }
+
+  // Nodes expanded by every search so far (for measurements).
+  int64_t expansions() const { return expansions_; }
 
   // The cheapest H-step path from q.start into path[0..H] whose moves obstacles.allowed(from,
   // to, k) accepts (k: the arrival offset). False when the cap is reached first or there is no
@@ -98,6 +106,7 @@ class SpaceTimeAstar {
   template <class Dist>
   struct ToGoal {
     static constexpr bool kSkipClosedSuccessors = false;
+    static constexpr bool kCompact = true;  // no ties, the flat closed set
     Dist& dist;
     const PathReservationTable& reservations;
     const Budget& budget;
@@ -122,6 +131,7 @@ class SpaceTimeAstar {
   template <class Dist, class Obstacles>
   struct Window {
     static constexpr bool kSkipClosedSuccessors = true;
+    static constexpr bool kCompact = false;
     Dist& dist;
     const Obstacles& obstacles;
     const WindowQuery& q;
@@ -150,37 +160,89 @@ class SpaceTimeAstar {
     bool stop_after_expanding(int64_t /*expanded*/) const { return false; }
   };
 
+  // The goal search's heap entry: f, then the deeper t first, in one key (f, t >= 0), so that
+  // comparing keys gives exactly what Later gives on entries whose ties are equal.
+  struct CompactOpen {
+    uint64_t key;
+    int32_t node;
+  };
+  struct CompactLater {
+    bool operator()(const CompactOpen& a, const CompactOpen& b) const { return a.key > b.key; }
+  };
+  static uint64_t compact_key(int32_t f, int32_t t) {
+    return (uint64_t(uint32_t(f)) << 32) | uint32_t(0x7fffffff - t);
+  }
+
   // The search; `max_t` bounds the time of every node (the closed set's key layout). On success
   // found_ is the goal node.
   template <class Problem>
   bool search(const Grid& grid, int32_t start, int max_t, Problem& problem) {
     nodes_.clear();
     open_.clear();
-    closed_.reset(std::max(max_t, 0), 256);
+    compact_open_.clear();
+    if constexpr (Problem::kCompact) {
+      flat_closed_.reset(grid, std::max(max_t, 0));
+    } else {
+      closed_.reset(std::max(max_t, 0), 256);
+    }
     if (!push(problem, start, 0, 0, -1)) return false;
     int64_t expanded = 0;
-    while (!open_.empty()) {
-      if (problem.stop_before_pop(expanded)) return false;
-      std::pop_heap(open_.begin(), open_.end(), Later{});
-      const Open o = open_.back();
-      open_.pop_back();
-      const Node n = nodes_[size_t(o.node)];
-      if (closed_.insert(n.cell, n.t, 0) != SpaceTimeHash::kNone) continue;
+    while (!open_empty<Problem>()) {
+      if (problem.stop_before_pop(expanded)) {
+        expansions_ += expanded;
+        return false;
+      }
+      const int32_t id = pop<Problem>();
+      const Node n = nodes_[size_t(id)];
+      if constexpr (Problem::kCompact) {
+        if (!flat_closed_.insert(n.cell, n.t)) continue;
+      } else {
+        if (closed_.insert(n.cell, n.t, 0) != SpaceTimeHash::kNone) continue;
+      }
       if (problem.is_goal(n.cell, n.t)) {
-        found_ = o.node;
+        found_ = id;
+        expansions_ += expanded;
         return true;
       }
-      if (problem.stop_after_expanding(++expanded)) return false;
+      if (problem.stop_after_expanding(++expanded)) {
+        expansions_ += expanded;
+        return false;
+      }
       auto relax = [&](int32_t to) {
         if (!problem.allowed(n.cell, to, n.t)) return;
-        if (Problem::kSkipClosedSuccessors && closed_.get(to, n.t + 1) != SpaceTimeHash::kNone)
-          return;
-        push(problem, to, n.t + 1, n.g + problem.step_cost(n.cell, to), o.node);
+        if constexpr (Problem::kSkipClosedSuccessors) {
+          if (closed_.get(to, n.t + 1) != SpaceTimeHash::kNone) return;
+        }
+        push(problem, to, n.t + 1, n.g + problem.step_cost(n.cell, to), id);
       };
       for (int32_t to : grid.neighbors(n.cell)) relax(to);
       relax(n.cell);
     }
+    expansions_ += expanded;
     return false;
+  }
+
+  template <class Problem>
+  bool open_empty() const {
+    if constexpr (Problem::kCompact) {
+      return compact_open_.empty();
+    } else {
+      return open_.empty();
+    }
+  }
+  template <class Problem>
+  int32_t pop() {
+    if constexpr (Problem::kCompact) {
+      std::pop_heap(compact_open_.begin(), compact_open_.end(), CompactLater{});
+      const int32_t id = compact_open_.back().node;
+      compact_open_.pop_back();
+      return id;
+    } else {
+      std::pop_heap(open_.begin(), open_.end(), Later{});
+      const int32_t id = open_.back().node;
+      open_.pop_back();
+      return id;
+    }
   }
 
   // Opens (cell, t) with cost g unless the problem's bound prunes it.
@@ -190,8 +252,13 @@ class SpaceTimeAstar {
     if (problem.pruned(f)) return false;
     const int32_t id = int32_t(nodes_.size());
     nodes_.push_back({cell, t, g, parent});
-    open_.push_back({f, t, problem.tie(cell, t), id});
-    std::push_heap(open_.begin(), open_.end(), Later{});
+    if constexpr (Problem::kCompact) {
+      compact_open_.push_back({compact_key(f, t), id});
+      std::push_heap(compact_open_.begin(), compact_open_.end(), CompactLater{});
+    } else {
+      open_.push_back({f, t, problem.tie(cell, t), id});
+      std::push_heap(open_.begin(), open_.end(), Later{});
+    }
     return true;
   }
 
@@ -204,7 +271,10 @@ class SpaceTimeAstar {
 
   std::vector<Node> nodes_;
   std::vector<Open> open_;
+  std::vector<CompactOpen> compact_open_;
   SpaceTimeHash closed_;
+  SpaceTimeClosedSet flat_closed_;  // the goal search's (allocated on its first use)
+  int64_t expansions_ = 0;
   int32_t found_ = -1;
 };
 
