@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 #include "mapfbench/params.hpp"
 
@@ -22,6 +23,10 @@ struct LacamOptions {
   int refine_max_subset = 30;         // the largest subset a refiner re-plans at once
   int search_iters_per_refine = 100;  // search iterations between refinement rounds
   int priority_divisor = 0;  // initial priority = start distance / this (0: / N, as LaCAM2)
+  // Space-time A* expansions one refiner's pass of a refinement round may spend (a count, so
+  // deterministic). Not a parameter of `lacam`/`lacam_star` (unbounded there, as published):
+  // an online caller (FHHF's guide) sets it to bound the work one call of the search does.
+  int64_t refine_max_expansions = std::numeric_limits<int64_t>::max();
 
   // Reads every option from `p` (ranges checked), with the initialisers above as the defaults
   // unless the registered name gives its own.

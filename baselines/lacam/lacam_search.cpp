@@ -406,8 +406,8 @@ void LacamSearch::refine_round(const Budget& budget, Observer& obs) {
   parallel_for(0, opt_.refiners, [&](int r) {
     const uint64_t s =
         counter_hash(seed_, uint64_t(r), uint64_t(refine_rounds_), RngPurpose::refine);
-    outcomes[size_t(r)] =
-        refiners_[size_t(r)].refine(base, s, allowance, opt_.refine_max_subset, budget);
+    outcomes[size_t(r)] = refiners_[size_t(r)].refine(base, s, allowance, opt_.refine_max_subset,
+                                                      budget, opt_.refine_max_expansions);
   });
   int best = 0;
   for (int r = 0; r < opt_.refiners; ++r) {

@@ -34,8 +34,8 @@ Solution LnsRefiner::to_solution(const std::vector<Path>& paths) {
 }
 
 LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t seed,
-                                       int64_t max_iterations, int max_subset,
-                                       const Budget& budget) {
+                                       int64_t max_iterations, int max_subset, const Budget& budget,
+                                       int64_t max_expansions) {
   const Instance& inst = *instance_;
   const int n = inst.num_agents();
   Outcome out;
@@ -58,8 +58,10 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
   const int k = std::max(
       1, std::min<int>(1 + int(rng.below(uint64_t(std::max(1, max_subset)))), std::max(1, n / 4)));
   std::vector<Path> fresh(static_cast<size_t>(k));
+  const int64_t expansions_before = astar_.expansions();
+  auto expansions_left = [&] { return max_expansions - (astar_.expansions() - expansions_before); };
   for (int base = 0; base + k <= n && out.iterations < max_iterations; base += k) {
-    if (budget.expired()) break;
+    if (budget.expired() || expansions_left() <= 0) break;
     ++out.iterations;
     const std::span<const int> subset(order.data() + base, size_t(k));
     int64_t old_cost = 0;
@@ -83,7 +85,8 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
       const int64_t bound = old_cost - new_cost - remaining_lb;
       auto d = [&](int32_t c) { return dist_->get(i, c); };
       if (!astar_.plan_to_goal(*inst.grid, inst.starts[size_t(i)], inst.goals[size_t(i)], d, table,
-                               int(std::min<int64_t>(bound, 1 << 30)), budget, fresh[size_t(s)])) {
+                               int(std::min<int64_t>(bound, 1 << 30)), budget, fresh[size_t(s)],
+                               expansions_left())) {
         ok = false;
         break;
       }
@@ -105,6 +108,7 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
     }
   }
   for (const Path& p : paths) out.soc += cost(p);
+  out.expansions = astar_.expansions() - expansions_before;
   return out;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -26,12 +27,16 @@ class LnsRefiner {
     int64_t soc = 0;
     int64_t iterations = 0;  // subsets re-planned
     int64_t accepted = 0;    // of which kept
+    int64_t expansions = 0;  // space-time A* nodes the pass expanded
   };
 
   // One pass over the agents in subsets (a random permutation cut into subsets of a random size
-  // in [1, max_subset]), at most `max_iterations` subsets. Deterministic for a seed.
+  // in [1, max_subset]), at most `max_iterations` subsets and about `max_expansions` space-time
+  // A* expansions (a subset whose searches would pass it fails and is rolled back; the pass then
+  // ends). Deterministic for a seed: both bounds are counts.
   Outcome refine(const std::vector<Path>& paths, uint64_t seed, int64_t max_iterations,
-                 int max_subset, const Budget& budget);
+                 int max_subset, const Budget& budget,
+                 int64_t max_expansions = std::numeric_limits<int64_t>::max());
 
   // Space-time A* nodes expanded by every pass so far (for measurements).
   int64_t expansions() const { return astar_.expansions(); }

@@ -79,9 +79,22 @@ class LacamGuide final : public PlanGuide {
         "per-step time limit) is retried at once over twice as many steps, up to this many (-1: "
         "the horizon H); at the most, or when its node budget ran out, the back-off starts",
         at_least(-1));
+    lns_expansions_ = params.get<int>(
+        "lns_expansions", 50000,
+        "space-time A* expansions each LNS pass of a step may spend (-1: no bound but `subsets`): "
+        "on a maze with a thousand agents a subset's searches along long crowded paths cost "
+        "hundreds of thousands; a count, so results stay reproducible",
+        at_least(-1));
+    search_refine_expansions_ = params.get<int>(
+        "search_refine_expansions", 200000,
+        "the same bound for each pass of the refinement rounds inside the guide's LaCAM* search "
+        "(lacam_star's refinement, which its node budget counts in subsets, not in work; -1: "
+        "none)",
+        at_least(-1));
     // The search's own options (LacamOptions, as `lacam` and `lacam_star` read them): LaCAM's
     // first solution by default; `refiners` and `refine_max_subset` also shape the guide's LNS.
     options_ = baselines::LacamOptions::read(params);
+    if (search_refine_expansions_ >= 0) options_.refine_max_expansions = search_refine_expansions_;
     refiners_ = options_.refiners;
     max_subset_ = options_.refine_max_subset;
   }
@@ -130,6 +143,8 @@ class LacamGuide final : public PlanGuide {
     j["search_nodes"] = totals_.search_nodes;
     j["span_doublings"] = totals_.span_doublings;
     j["goal_changes"] = totals_.goal_changes;
+    j["lns_expansions"] = totals_.lns_expansions;
+    j["lns_pass_expansions_max"] = totals_.lns_pass_max;
     return j;
   }
 
@@ -332,8 +347,14 @@ class LacamGuide final : public PlanGuide {
     mapfbench::parallel_for(0, refiners_, [&](int r) {
       const uint64_t s = counter_hash(seed_, uint64_t(r), uint64_t(ctx.t), RngPurpose::refine,
                                       uint64_t(round) + 1);
-      outcomes_[size_t(r)] = lns_[size_t(r)].refine(plan_, s, max_subsets_, max_subset_, budget);
+      outcomes_[size_t(r)] = lns_[size_t(r)].refine(
+          plan_, s, max_subsets_, max_subset_, budget,
+          lns_expansions_ < 0 ? std::numeric_limits<int64_t>::max() : int64_t(lns_expansions_));
     });
+    for (const auto& o : outcomes_) {
+      totals_.lns_expansions += o.expansions;
+      totals_.lns_pass_max = std::max(totals_.lns_pass_max, o.expansions);
+    }
     int64_t old = 0;
     for (const Path& p : plan_) old += LnsRefiner::cost(p);
     int best = 0;
@@ -352,6 +373,8 @@ class LacamGuide final : public PlanGuide {
   int refiners_ = 2;
   int max_subset_ = 30;
   int max_subsets_ = 8;
+  int lns_expansions_ = 50000;
+  int search_refine_expansions_ = 200000;
   int backoff_ = 8;
   int search_steps_ = 4;
   int max_search_steps_ = -1;
@@ -392,6 +415,8 @@ class LacamGuide final : public PlanGuide {
     int64_t search_nodes = 0;    // search iterations and LNS subsets, over all searches
     int64_t goal_changes = 0;    // steps on which new goals voided the guide or its search
     int64_t span_doublings = 0;  // searches retried over twice the steps (max_search_steps)
+    int64_t lns_expansions = 0;  // space-time A* expansions of the per-step LNS passes
+    int64_t lns_pass_max = 0;    // the most one pass spent (at most lns_expansions + 1)
   } totals_;
 };
 

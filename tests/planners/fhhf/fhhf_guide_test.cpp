@@ -347,5 +347,35 @@ TEST(FhhfGuide, BeatsTheWindowInACrowd) {
   EXPECT_LT(soc_guided, soc_window);
 }
 
+// The guide's work per step is a count: each LNS pass of a step spends at most `lns_expansions`
+// space-time A* expansions (one more where a search reaches it), 0 leaves the guide unrefined,
+// and the bounds inside its search (`search_refine_expansions`) leave the run valid.
+TEST(FhhfGuide, TheLnsOfAStepSpendsAtMostItsExpansions) {
+  const Instance inst = random_instance(32, 32, 0.1, 150, 2);
+  auto with = [&](const char* lns, const char* search) {
+    auto out = run_fhhf(inst,
+                        {{"horizon", "10"},
+                         {"guide", "lacam_star"},
+                         {"guide.lns_expansions", lns},
+                         {"guide.search_refine_expansions", search}},
+                        1, Budget::seconds(60), "fhhf_plus");
+    EXPECT_EQ(out.result.status, Status::solved) << out.result.message;
+    EXPECT_FALSE(out.violation);
+    return out.result.stats["guide"];
+  };
+  const Json free = with("-1", "-1");
+  const Json bounded = with("300", "300");
+  const Json none = with("0", "0");
+  ASSERT_GT(free["lns_rounds"].get<int64_t>(), 0);
+  ASSERT_GT(free["lns_pass_expansions_max"].get<int64_t>(), 301)
+      << "the instance must need more than the bound";
+  EXPECT_GT(bounded["lns_rounds"].get<int64_t>(), 0);
+  EXPECT_LE(bounded["lns_pass_expansions_max"].get<int64_t>(), 301);
+  EXPECT_GT(bounded["lns_expansions"].get<int64_t>(), 0);
+  EXPECT_GT(none["lns_rounds"].get<int64_t>(), 0);
+  EXPECT_EQ(none["lns_expansions"].get<int64_t>(), 0);
+  EXPECT_EQ(none["lns_improvements"].get<int64_t>(), 0);
+}
+
 }  // namespace
 }  // namespace mapfbench::fhhf

@@ -47,15 +47,22 @@ class SpaceTimeAstar {
   static constexpr int64_t kMaxGoalExpansions = 200000;
 
   // A shortest path start -> goal with arrival time <= max_cost into `out` (cells at t = 0..T),
-  // free of every reservation. False when none exists within the bound, kMaxGoalExpansions or
-  // the budget. dist(cell) is the agent's exact distance to `goal`.
+  // free of every reservation. False when none exists within the bound, max_expansions
+  // (kMaxGoalExpansions unless a caller bounds its work tighter) or the budget. dist(cell) is the
+  // agent's exact distance to `goal`.
   template <class Dist>
   bool plan_to_goal(const Grid& grid, int32_t start, int32_t goal, Dist&& dist,
                     const PathReservationTable& reservations, int max_cost, const Budget& budget,
-                    Path& out) {
+                    Path& out, int64_t max_expansions = kMaxGoalExpansions) {
     const int free_from = reservations.free_from(goal);
     if (free_from == PathReservationTable::kNever) return false;
-    ToGoal<Dist> problem{dist, reservations, budget, goal, free_from, max_cost};
+    ToGoal<Dist> problem{dist,
+                         reservations,
+                         budget,
+                         goal,
+                         free_from,
+                         max_cost,
+                         std::min(max_expansions, kMaxGoalExpansions)};
     if (!search(grid, start, max_cost, problem)) return false;
     out.resize(size_t(nodes_[size_t(found_)].t) + 1);
     trace(out);
@@ -113,6 +120,7 @@ class SpaceTimeAstar {
     int32_t goal;
     int free_from;
     int max_cost;
+    int64_t max_expansions;
     // Lower bound of the arrival from (cell, t) with g = t: reach the goal, not before it is free.
     int32_t h(int32_t cell, int32_t t) { return std::max(int32_t(dist(cell)), free_from - t); }
     int32_t step_cost(int32_t /*from*/, int32_t /*to*/) const { return 1; }
@@ -124,7 +132,7 @@ class SpaceTimeAstar {
     bool is_goal(int32_t cell, int32_t t) const { return cell == goal && t >= free_from; }
     bool stop_before_pop(int64_t /*expanded*/) const { return false; }
     bool stop_after_expanding(int64_t expanded) const {
-      return expanded > kMaxGoalExpansions || ((expanded & 1023) == 0 && budget.expired());
+      return expanded > max_expansions || ((expanded & 1023) == 0 && budget.expired());
     }
   };
 
