@@ -3,9 +3,10 @@
 # fhhf_plus, then with one of them undone (no refinement, the paper's PIBT resolver, H = 10), the
 # earlier defaults (H = 20, 32 refinement iterations per step), and with the LaCAM group resolver
 # added between prioritized planning and PIBT, and without the horizon ramp (every step, the
-# first too, plans 25 steps), and with the `lacam_star` guide (a whole plan past the horizon), its
-# search spread over several steps (its default) or on one step.
-# Scenarios random-1..3: 3 instances x 10 = 30 runs (fhhf itself: quality-warehouse.yaml).
+# first too, plans 25 steps), and without the `lacam_star` guide (a whole plan past the horizon,
+# a default), with its search on one step instead of spread over several, and with its work per
+# step unbounded (no expansion counts).
+# Scenarios random-1..3: 3 instances x 11 = 33 runs (fhhf itself: quality-warehouse.yaml).
 include: quality-common.yaml
 name: quality-ablation-warehouse
 maps: ['${MAPF_BENCH_DIR}/maps/warehouse-20-40-10-2-2.map']
@@ -36,8 +37,11 @@ planners:
     params: {resolver.second: first_then, resolver.second.first: lacam,
              resolver.second.second: pibt}
   - planner: fhhf_plus
-    label: 'fhhf_plus-guide'
-    params: {guide: lacam_star}
+    label: 'fhhf_plus-no_guide'
+    params: {guide: none}
   - planner: fhhf_plus
     label: 'fhhf_plus-one_step_guide'
-    params: {guide: lacam_star, guide.search_steps: 0}
+    params: {guide.search_steps: 0}
+  - planner: fhhf_plus
+    label: 'fhhf_plus-unbounded_guide'
+    params: {guide.lns_expansions: -1, guide.search_refine_expansions: -1}

@@ -760,13 +760,16 @@ MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf",
 // The horizon ramps up from 2 (2, 4, 8, 16, 25 over the first five steps, no refinement before
 // 25): the first action no longer waits for 25-step plans of every agent (warehouse N = 900:
 // TNBE about 250 -> 50 ms, SOC/LB 1.0091 -> 1.0093 on random-1).
-// The `lacam_star` guide (lacam_guide.cpp) is not a default: with it every bar of
-// docs/quality.md is met but maze-128-128-10 N = 1000, where its per-step LNS (space-time A* along
-// long maze paths) takes up to 34 s a step and the run does not end in 120 s.
+// The `lacam_star` guide (lacam_guide.cpp: a whole plan past the horizon, its search spread over
+// several steps, LNS-refined every step within a count of space-time A* expansions) is a default
+// since that work is bounded per step: maze-128-128-10 N = 1000, where its unbounded LNS did not
+// end in 120 s, now ends (random-1: about 25 s, SOC/LB 1.266; without the guide about 1.34).
 MAPFBENCH_REGISTER(Planner, FhhfPlanner, "fhhf_plus",
                    "FHHF, H = 25 (ramped up from 2 over the first steps), prioritized then PIBT "
-                   "group resolver, windowed LNS refinement (128 iterations per step)",
+                   "group resolver, windowed LNS refinement (128 iterations per step), guided by "
+                   "a LaCAM* plan to the goals",
                    {"horizon", "25"}, {"ramp_horizon", "2"}, {"resolver", "first_then"},
-                   {"refiner", "window_lns"}, {"refiner.iterations", "128"})
+                   {"refiner", "window_lns"}, {"refiner.iterations", "128"},
+                   {"guide", "lacam_star"})
 
 }  // namespace mapfbench::fhhf

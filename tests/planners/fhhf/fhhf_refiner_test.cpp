@@ -178,12 +178,14 @@ TEST(FhhfPlus, IsFhhfWithTheRefinerAndTheSameAcrossThreadCounts) {
   };
   const PlanResult one = solve_in(1, "fhhf_plus", {{"horizon", "10"}});
   const PlanResult two = solve_in(2, "fhhf_plus", {{"horizon", "10"}});
+  // fhhf_plus's defaults, the `lacam_star` guide among them since its per-step work is bounded.
   const PlanResult named = solve_in(2, "fhhf",
                                     {{"horizon", "10"},
                                      {"resolver", "first_then"},
                                      {"refiner", "window_lns"},
                                      {"refiner.iterations", "128"},
-                                     {"ramp_horizon", "2"}});
+                                     {"ramp_horizon", "2"},
+                                     {"guide", "lacam_star"}});
   ASSERT_EQ(one.status, Status::solved) << one.message;
   EXPECT_FALSE(validate(inst, one.solution));
   EXPECT_TRUE(one.solution == two.solution) << "fhhf_plus differs between 1 and 2 threads";
