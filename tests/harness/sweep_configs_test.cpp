@@ -37,8 +37,8 @@ const std::map<std::string, size_t> kRuns = {
     {"quality/quality-room-32-32-4.yaml", 20},
     {"quality/quality-maze-128-128-10.yaml", 20},
     {"quality/quality-ht_chantry.yaml", 20},
-    {"quality/quality-ablation-warehouse.yaml", 30},
-    {"quality/quality-ablation-random-64.yaml", 30},
+    {"quality/quality-ablation-warehouse.yaml", 33},  // 11 variants since the guide rows
+    {"quality/quality-ablation-random-64.yaml", 33},
     {"quality/quality-guide.yaml", 110},
     {"quality/quality-step-limit.yaml", 30},
     {"suite/movingai-all.yaml", 3600},
