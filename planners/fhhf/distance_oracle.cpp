@@ -132,31 +132,35 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
                                int32_t bfs_first_cells)
     : grid_(&grid), goals_(goals.begin(), goals.end()), searches_(goals.size()) {
   if (uint64_t(grid.size()) > kCellMask) throw Error("fhhf distance oracle: map too large");
+  // Per-cell tables by rows (no divisions): this constructor is inside TNBE, and on the
+  // smallest maps it was most of reset().
+  const int32_t width = grid.width(), height = grid.height();
   x_.resize(size_t(grid.size()));
   y_.resize(size_t(grid.size()));
   // First tiles: a first query explores a band around a path of up to width + height cells,
   // which crosses about (w + h) / 4 tiles, a few wide; clamped to [16, 128].
-  first_tiles_ = uint32_t(std::clamp((grid.width() + grid.height()) / 4, 16, 128));
-  const int32_t tiles_per_row = (grid.width() + 7) / 8;
-  dir_size_ = size_t(tiles_per_row) * size_t((grid.height() + 7) / 8);
+  first_tiles_ = uint32_t(std::clamp((width + height) / 4, 16, 128));
+  const int32_t tiles_per_row = (width + 7) / 8;
+  dir_size_ = size_t(tiles_per_row) * size_t((height + 7) / 8);
   tile_code_.resize(size_t(grid.size()));
-  for (int32_t c = 0; c < grid.size(); ++c) {
-    x_[size_t(c)] = grid.x(c);
-    y_[size_t(c)] = grid.y(c);
-    const uint32_t tile = uint32_t((grid.y(c) / 8) * tiles_per_row + grid.x(c) / 8);
-    tile_code_[size_t(c)] = (tile << kTileShift) | uint32_t((grid.y(c) % 8) * 8 + grid.x(c) % 8);
-  }
-  const size_t w1 = size_t(grid.width()) + 1;
-  blocked_sum_.assign(w1 * (size_t(grid.height()) + 1), 0);
-  for (int32_t y = 0; y < grid.height(); ++y)
-    for (int32_t x = 0, row = 0; x < grid.width(); ++x) {
-      row += grid.passable(grid.id(x, y)) ? 0 : 1;
+  const size_t w1 = size_t(width) + 1;
+  blocked_sum_.resize(w1 * (size_t(height) + 1));
+  std::fill_n(blocked_sum_.begin(), w1, 0);
+  for (int32_t y = 0, c = 0; y < height; ++y) {
+    blocked_sum_[size_t(y + 1) * w1] = 0;
+    const uint32_t tile_row = uint32_t((y / 8) * tiles_per_row), in_row = uint32_t((y % 8) * 8);
+    for (int32_t x = 0, row = 0; x < width; ++x, ++c) {
+      x_[size_t(c)] = x;
+      y_[size_t(c)] = y;
+      tile_code_[size_t(c)] =
+          ((tile_row + uint32_t(x / 8)) << kTileShift) | (in_row + uint32_t(x % 8));
+      row += grid.passable(c) ? 0 : 1;
       blocked_sum_[size_t(y + 1) * w1 + size_t(x + 1)] =
           blocked_sum_[size_t(y) * w1 + size_t(x + 1)] + row;
     }
-  // The BFS mode's index of the passable cells, where every agent's table would fit.
-  int32_t passable = 0;
-  for (int32_t c = 0; c < grid.size(); ++c) passable += grid.passable(c) ? 1 : 0;
+  }
+  // The BFS mode's index of the passable cells (the grid's), where every agent's table would fit.
+  const int32_t passable = grid.num_passable();
   all_free_ = passable == grid.size();
   // Every search a BFS from the start: on small maps, and on sparse ones (at most a quarter of
   // the cells passable: orz900d, w_woundedcoast, brc202d), which are corridors where Manhattan
@@ -180,19 +184,11 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     tile_slab_base_ = huge_array(tile_slab_, goals.size() * first_tiles_ * kTileCells);
   }
   if (size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes) {
-    passable_index_.assign(size_t(grid.size()), -1);
-    for (int32_t c = 0; c < grid.size(); ++c)
-      if (grid.passable(c)) passable_index_[size_t(c)] = passable_count_++;
+    passable_index_ = grid.passable_index_data();
+    passable_count_ = passable;
     bfs_allowed_ = true;
     bfs_switch_ = std::max<int64_t>(kBfsSwitch, passable / 32);
     bfs_first_ = bfs_start;
-    passable_offsets_.reserve(size_t(passable_count_) + 1);
-    passable_offsets_.push_back(0);
-    for (int32_t c = 0; c < grid.size(); ++c) {
-      if (!grid.passable(c)) continue;
-      for (int32_t n : grid.neighbors(c)) passable_adjacency_.push_back(passable_index_[size_t(n)]);
-      passable_offsets_.push_back(int32_t(passable_adjacency_.size()));
-    }
     // The bit-parallel BFS costs a pass over the rows of its frontier's span per layer, the
     // queue a visit per cell: where layers x rows x words (about (width + height) x height x
     // words) exceed 4 x the passable cells, e.g. sparse 150 x 250 mansions with distances of
@@ -201,6 +197,9 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     bit_bfs_ =
         bfs_first_ && int64_t(grid.width() + grid.height()) * grid.height() * words_per_row <=
                           4 * int64_t(passable);
+    // The queue BFS's adjacency; the bit-parallel one needs none (a search leaves it only for
+    // the lifelong goal cache, own_bfs, which builds it then).
+    if (!bit_bfs_) build_passable_adjacency();
     if (bit_bfs_) {
       bfs_slab_base_ = huge_array(bfs_slab_, size_t(grid.size()) * goals.size());
       bit_words_ = (grid.width() + 63) / 64;
@@ -208,10 +207,22 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
       passable_bits_.assign(words, 0);
       for (int32_t c = 0; c < grid.size(); ++c)
         if (grid.passable(c))
-          passable_bits_[size_t(grid.y(c)) * size_t(bit_words_) + size_t(grid.x(c) / 64)] |=
-              uint64_t(1) << (grid.x(c) % 64);
+          passable_bits_[size_t(y_[size_t(c)]) * size_t(bit_words_) + size_t(x_[size_t(c)] / 64)] |=
+              uint64_t(1) << (x_[size_t(c)] % 64);
       bits_slab_base_ = huge_array(bits_slab_, 3 * words * goals.size());
     }
+  }
+}
+
+void DistanceOracle::build_passable_adjacency() {
+  if (!passable_offsets_.empty()) return;
+  passable_offsets_.reserve(size_t(passable_count_) + 1);
+  passable_adjacency_.reserve(size_t(passable_count_) * 4);
+  passable_offsets_.push_back(0);
+  for (int32_t c = 0; c < grid_->size(); ++c) {
+    if (!grid_->passable(c)) continue;
+    for (int32_t n : grid_->neighbors(c)) passable_adjacency_.push_back(passable_index_[size_t(n)]);
+    passable_offsets_.push_back(int32_t(passable_adjacency_.size()));
   }
 }
 

@@ -184,7 +184,7 @@ class DistanceOracle final : public Distances {
   void bit_layer(Search& s);
   // Moves a search out of the shared slabs into vectors of its own (before the goal cache
   // keeps it: the agent's slab slices go to its next search).
-  void own_bfs(Search& s) const;
+  void own_bfs(Search& s);
   // Finds or inserts (value -1 = new, never seen); may move the tiles (earlier pointers dangle).
   int32_t* slot(Search& s, int32_t cell) {
     const uint32_t code = tile_code_[size_t(cell)];
@@ -270,9 +270,12 @@ class DistanceOracle final : public Distances {
   // done).
   struct GoalCache;
   std::shared_ptr<GoalCache> goal_cache_;
-  std::vector<int32_t> passable_index_;  // cell -> index among passable cells, -1 blocked (BFS)
-  // Neighbours in passable-index space (CSR), so the BFS never maps cells back and forth.
+  // Cell -> index among passable cells, -1 blocked (BFS): the grid's; null where no BFS fits.
+  const int32_t* passable_index_ = nullptr;
+  // Neighbours in passable-index space (CSR), so the BFS never maps cells back and forth. Only
+  // the queue BFS uses them (build_passable_adjacency).
   std::vector<int32_t> passable_offsets_, passable_adjacency_;
+  void build_passable_adjacency();
   // Small maps (bfs_first_): every agent's BFS table (per cell of the grid), one slice per agent,
   // allocated once untouched and advised onto huge pages (a fresh vector per agent was hundreds of
   // page faults in the first step, contended between the threads).

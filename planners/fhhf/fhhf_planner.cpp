@@ -149,8 +149,8 @@ void FhhfPlanner::reset(const Instance& instance) {
   // Nothing map-sized per agent here: the oracle searches only when queried (inside the
   // TNBE clock, in parallel, during the first individual planning).
   dist_.emplace(*grid_, goals_, landmarks_);
-  kernel_.emplace(*grid_);
-  if (fallback_swap_) kernel_->set_swap(goals_);
+  kernel_.reset();  // the fallback's, built at its first step (fallback_kernel): most runs on
+                    // the small maps never need its two map-sized tables, inside TNBE
   checker_.emplace(*grid_);
   priorities_.reset(n, seed_);
   horizon_ = ramp_step_horizon(0);
@@ -542,10 +542,18 @@ bool FhhfPlanner::pibt_around_committed() {
     const bool fixed = committed_[size_t(a)] && current_[size_t(a)] != goals_[size_t(a)];
     next_[size_t(a)] = fixed ? paths_.row(a)[1] : kernels::PibtKernel::kUndecided;
   }
-  if (!kernel_->constraints_consistent(current_, next_)) return false;
+  if (!fallback_kernel().constraints_consistent(current_, next_)) return false;
   priorities_.sort(order_);
   if (!pibt_step()) return false;
   return !checker_->check(current_, next_, t_).has_value();
+}
+
+kernels::PibtKernel& FhhfPlanner::fallback_kernel() {
+  if (!kernel_) {
+    kernel_.emplace(*grid_);
+    if (fallback_swap_) kernel_->set_swap(goals_);
+  }
+  return *kernel_;
 }
 
 void FhhfPlanner::record_stage_times(const std::array<double, kNumStages>& ms) {
@@ -692,7 +700,7 @@ bool FhhfPlanner::pibt_step() {
     return dist(i, c);
   };
   const auto looked_up = Clock::now();
-  const bool ok = kernel_->step(current_, next_, order_, d, seed_, t_);
+  const bool ok = fallback_kernel().step(current_, next_, order_, d, seed_, t_);
   // Fixed cost: the PIBT step, and the look-ups unless they hurried (then they filled the time
   // they had; estimating costs about what the PIBT step does).
   const auto ms = [](Clock::time_point a, Clock::time_point b) {

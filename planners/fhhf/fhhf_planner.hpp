@@ -137,7 +137,8 @@ class FhhfPlanner final : public OnlinePlanner {
   double pibt_step_ms_ = -1;  // recent cost of one PIBT step over everyone (only read by late())
   double fallback_cost_ms_ = -1;  // the last fallback_step's fixed cost (see there)
   std::optional<DistanceOracle> dist_;
-  std::optional<kernels::PibtKernel> kernel_;  // the fallback's
+  std::optional<kernels::PibtKernel> kernel_;  // the fallback's, see fallback_kernel()
+  kernels::PibtKernel& fallback_kernel();      // built at the first fallback step
   std::optional<TransitionChecker> checker_;
   kernels::PibtPriorities priorities_;
 

@@ -43,7 +43,10 @@ class ReachabilityGrouper final : public Grouper {
       depth_[size_t(c)] = 0;
       queue_.push_back(c);
     }
-    for (size_t head = 0; head < queue_.size(); ++head) {
+    // Once every agent is in one set nothing can change the groups (one, members ascending):
+    // the rest of the BFS is skipped (on the small dense maps the sets merge long before it
+    // covers the map).
+    for (size_t head = 0; head < queue_.size() && uf_.sets() > 1; ++head) {
       const int32_t u = queue_[head];
       const int lu = label_[size_t(u)];
       const int du = depth_[size_t(u)];

@@ -15,7 +15,9 @@ class UnionFind {
   void reset(int n) {
     parent_.resize(size_t(n));
     std::iota(parent_.begin(), parent_.end(), 0);
+    sets_ = n;
   }
+  int sets() const { return sets_; }  // disjoint sets left
   int find(int x) {
     while (parent_[size_t(x)] != x) {
       parent_[size_t(x)] = parent_[size_t(parent_[size_t(x)])];
@@ -30,6 +32,7 @@ class UnionFind {
     if (a == b) return;
     if (b < a) std::swap(a, b);
     parent_[size_t(b)] = a;
+    --sets_;
   }
   // Unites the positions of both agents of every conflicting pair inside `agents` (sorted
   // agent ids; the sets are over positions in it). Pairs with an agent outside are skipped.
@@ -45,6 +48,7 @@ class UnionFind {
 
  private:
   std::vector<int> parent_;
+  int sets_ = 0;
 };
 
 }  // namespace mapfbench::fhhf
