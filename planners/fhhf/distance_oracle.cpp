@@ -169,8 +169,26 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   // w_woundedcoast, 666-778 -> 338 ms on orz900d, 207-211 -> 137-168 ms on brc202d). Dense large
   // maps (the warehouses, the cities) keep the reverse A*: there its band is much smaller than
   // the map (the paper's point: 56-69 ms with it, 69-91 ms without).
-  const bool bfs_start = bfs_first_cells > 0 && (passable <= bfs_first_cells ||
-                                                 int64_t(passable) * 4 <= int64_t(grid.size()));
+  const bool sparse = int64_t(passable) * 4 <= int64_t(grid.size());
+  bool bfs_start = bfs_first_cells > 0 && (passable <= bfs_first_cells || sparse);
+  // The bit-parallel BFS costs a pass over the rows of its frontier's span per layer, the
+  // queue a visit per cell: where layers x rows x words (about (width + height) x height x
+  // words) exceed 4 x the passable cells, e.g. sparse 150 x 250 mansions with distances of
+  // hundreds, the queue is cheaper (measured: ht_mansion_n's first step doubled).
+  const int64_t words_per_row = (grid.width() + 63) / 64;
+  const bool bit_geometry = int64_t(grid.width() + grid.height()) * grid.height() * words_per_row <=
+                            4 * int64_t(passable);
+  // A small map searched by the queue BFS where Manhattan is already the true distance from
+  // the first landmark (the warehouses of at most 16,384 cells): there the reverse A*'s band
+  // along Manhattan is much smaller than the disk every BFS floods (measured, random-1, in
+  // process: warehouse-10-20-10-2-2's first step 27 -> 22 ms, warehouse-10-20-10-2-1's 14 ->
+  // 12 ms). Decided by the landmarks' probe itself (two map BFSes, which the A* would spend on
+  // it anyway), so the A* then has no landmarks, as it would have had.
+  bool manhattan_exact = false;
+  if (bfs_start && !sparse && !bit_geometry && landmarks > 0) {
+    manhattan_exact = manhattan_near_exact();
+    bfs_start = !manhattan_exact;
+  }
   const bool bfs_only =
       bfs_start && size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes;
   // Where every search is a BFS the heuristic only serves the fallback's estimates under a
@@ -179,7 +197,7 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   // The reverse A*'s first tables, untouched until an agent's first query; none where every
   // search is a BFS (init() then gives a table of its own, e.g. a test forcing the A*).
   if (!bfs_only) {
-    build_landmarks(landmarks);
+    if (!manhattan_exact) build_landmarks(landmarks);  // else it would drop them all
     dir_slab_base_ = huge_array(dir_slab_, goals.size() * dir_size_);
     tile_slab_base_ = huge_array(tile_slab_, goals.size() * first_tiles_ * kTileCells);
   }
@@ -189,14 +207,7 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     bfs_allowed_ = true;
     bfs_switch_ = std::max<int64_t>(kBfsSwitch, passable / 32);
     bfs_first_ = bfs_start;
-    // The bit-parallel BFS costs a pass over the rows of its frontier's span per layer, the
-    // queue a visit per cell: where layers x rows x words (about (width + height) x height x
-    // words) exceed 4 x the passable cells, e.g. sparse 150 x 250 mansions with distances of
-    // hundreds, the queue is cheaper (measured: ht_mansion_n's first step doubled).
-    const int64_t words_per_row = (grid.width() + 63) / 64;
-    bit_bfs_ =
-        bfs_first_ && int64_t(grid.width() + grid.height()) * grid.height() * words_per_row <=
-                          4 * int64_t(passable);
+    bit_bfs_ = bfs_first_ && bit_geometry;
     // The queue BFS's adjacency; the bit-parallel one needs none (a search leaves it only for
     // the lifelong goal cache, own_bfs, which builds it then).
     if (!bit_bfs_) build_passable_adjacency();
@@ -224,6 +235,43 @@ void DistanceOracle::build_passable_adjacency() {
     for (int32_t n : grid_->neighbors(c)) passable_adjacency_.push_back(passable_index_[size_t(n)]);
     passable_offsets_.push_back(int32_t(passable_adjacency_.size()));
   }
+}
+
+// build_landmarks' decision after its first landmark, alone: the first passable cell's farthest
+// cell, and whether the true distances from it exceed Manhattan by at most kLandmarkGain on
+// average. The same two BFSes, in the same order, so the same answer.
+bool DistanceOracle::manhattan_near_exact() const {
+  const int32_t cells = grid_->size();
+  int32_t first = -1;
+  for (int32_t c = 0; c < cells && first < 0; ++c)
+    if (grid_->passable(c)) first = c;
+  if (first < 0) return true;
+  std::vector<int32_t> dist(static_cast<size_t>(cells));
+  std::vector<int32_t> queue;
+  queue.reserve(size_t(cells));
+  auto bfs = [&](int32_t from) {
+    std::fill(dist.begin(), dist.end(), -1);
+    queue.clear();
+    dist[size_t(from)] = 0;
+    queue.push_back(from);
+    for (size_t h = 0; h < queue.size(); ++h) {
+      const int32_t u = queue[h];
+      for (int32_t v : grid_->neighbors(u))
+        if (dist[size_t(v)] < 0) {
+          dist[size_t(v)] = dist[size_t(u)] + 1;
+          queue.push_back(v);
+        }
+    }
+  };
+  bfs(first);
+  const int32_t landmark = queue.back();
+  bfs(landmark);
+  int64_t sum_dist = 0, sum_manhattan = 0;
+  for (int32_t c : queue) {
+    sum_dist += dist[size_t(c)];
+    sum_manhattan += manhattan(c, landmark);
+  }
+  return double(sum_dist) <= kLandmarkGain * double(sum_manhattan);
 }
 
 // Farthest-first landmarks: the first is the cell farthest from the first passable cell, each

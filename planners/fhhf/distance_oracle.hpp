@@ -241,6 +241,7 @@ class DistanceOracle final : public Distances {
     return h;
   }
   void build_landmarks(int wanted);
+  bool manhattan_near_exact() const;  // build_landmarks' probe alone (see the constructor)
 
   const Grid* grid_;
   std::vector<int32_t> goals_;

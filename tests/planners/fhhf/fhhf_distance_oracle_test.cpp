@@ -279,6 +279,36 @@ TEST(FhhfDistanceOracle, WideSmallMapsSearchByQueueBfsAndStayExact) {
       }
 }
 
+// A small map for the queue BFS on which Manhattan is the true distance from the first
+// landmark (an open warehouse: short shelves, wide aisles) starts with the reverse A* instead,
+// without landmarks, and stays exact; the map of the test above (random obstacles) does not.
+TEST(FhhfDistanceOracle, SmallOpenWarehousesSearchByReverseAStar) {
+  std::vector<std::string> rows;
+  for (int y = 0; y < 12; ++y) {
+    std::string row(300, '.');
+    if (y % 3 == 1)
+      for (int x = 2; x + 3 < 300; x += 6) row.replace(size_t(x), 3, "@@@");
+    rows.push_back(row);
+  }
+  auto grid = mapfbench::testing::grid_from_rows(rows);
+  std::vector<int32_t> goals, starts;
+  for (int a = 0; a < 12; ++a) {
+    goals.push_back(grid->id((a * 53) % 300, (a * 5) % 12 == 1 ? 0 : (a * 5) % 12));
+    starts.push_back(grid->id((a * 97 + 150) % 300, (a * 7) % 12 == 1 ? 2 : (a * 7) % 12));
+  }
+  DistanceOracle oracle(*grid, goals);
+  DistanceTable reference(*grid, goals);
+  for (int a = 0; a < 12; ++a)
+    EXPECT_EQ(oracle.get(a, starts[size_t(a)]), reference.get(a, starts[size_t(a)]));
+  EXPECT_EQ(oracle.bfs_searches(), 0);
+  EXPECT_EQ(oracle.num_landmarks(), 0);
+  for (int a = 0; a < 12; ++a)
+    for (int32_t c = 0; c < grid->size(); c += 7)
+      if (grid->passable(c)) {
+        EXPECT_EQ(oracle.get(a, c), reference.get(a, c)) << a << " " << c;
+      }
+}
+
 // The bit-parallel BFS, with goal changes: a search part-way through is cached and taken back.
 TEST(FhhfDistanceOracle, BitParallelBfsSurvivesGoalChangesExactly) {
   const Instance inst = testing::random_instance(60, 40, 0.2, 16, 9);
