@@ -211,6 +211,11 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     // The queue BFS's adjacency; the bit-parallel one needs none (a search leaves it only for
     // the lifelong goal cache, own_bfs, which builds it then).
     if (!bit_bfs_) build_passable_adjacency();
+    // The queue BFS's tables where every search is one: slices of one allocation, on huge pages
+    // when it fills one (a fresh vector per agent was a page fault per 4 KiB of table in the
+    // first step: den312d's 244 tables 300, maze-128-128-10's 1,000 about 7,000).
+    if (bfs_first_ && !bit_bfs_)
+      queue_slab_base_ = huge_array(queue_slab_, size_t(passable) * goals.size());
     if (bit_bfs_) {
       bfs_slab_base_ = huge_array(bfs_slab_, size_t(grid.size()) * goals.size());
       bit_words_ = (grid.width() + 63) / 64;
@@ -531,7 +536,7 @@ int32_t DistanceOracle::search(int agent, int32_t cell) {
     // Not searched yet: a query with a free rectangle to the goal needs no search (empty maps).
     if (const int32_t d = free_box(cell, goals_[size_t(agent)]); d >= 0) return d;
     if (bfs_first_ && !s.no_bfs) {
-      init_bfs(s, goals_[size_t(agent)], bit_bfs_ ? agent : -1);
+      init_bfs(s, goals_[size_t(agent)], agent);
       return bfs_get(agent, s, cell);
     }
     init(agent, s, goals_[size_t(agent)]);

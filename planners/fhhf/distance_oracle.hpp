@@ -173,7 +173,8 @@ class DistanceOracle final : public Distances {
   int32_t search(int agent, int32_t cell);
   void init(int agent, Search& s, int32_t goal);
   // Lazy BFS mode (distance_oracle_goals.cpp).
-  // `agent` >= 0: bit-parallel in the agent's slab slices (bit_bfs_), else in vectors of its own.
+  // `agent` >= 0: in the agent's slab slices (bit-parallel where bit_bfs_, else the queue BFS's
+  // table in queue_slab_), else in vectors of its own.
   void init_bfs(Search& s, int32_t goal, int agent = -1);
   int32_t bfs_get(int agent, Search& s, int32_t cell);
   int32_t bfs_known(const Search& s, int32_t cell) const;
@@ -282,6 +283,10 @@ class DistanceOracle final : public Distances {
   // page faults in the first step, contended between the threads).
   std::unique_ptr<uint16_t[]> bfs_slab_;
   uint16_t* bfs_slab_base_ = nullptr;
+  // The same for the queue BFS (bfs_first_ maps without the bit-parallel one): every agent's
+  // table per passable cell, one slice per agent.
+  std::unique_ptr<uint16_t[]> queue_slab_;
+  uint16_t* queue_slab_base_ = nullptr;
   // Bit-parallel BFS (bfs_first_ maps): the passable cells as row bitsets, words per row, and
   // the agents' bitsets (visited + two frontiers, 3 * rows * words each).
   std::vector<uint64_t> passable_bits_;

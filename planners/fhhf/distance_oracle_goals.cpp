@@ -70,11 +70,18 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
   }
   // Otherwise a fresh search: a lazy BFS where the tables fit, else the reverse A* in the
   // agent's slab slice at its next query.
-  if (bfs_allowed_) init_bfs(s, goal, bit_bfs_ ? agent : -1);
+  if (bfs_allowed_) init_bfs(s, goal, bfs_first_ ? agent : -1);
 }
 
 void DistanceOracle::own_bfs(Search& s) {
-  if (s.bits == nullptr) return;
+  if (s.bits == nullptr) {
+    // A queue BFS in its slice of queue_slab_: the distances move into a vector of its own.
+    if (s.bfs != nullptr && s.bfs_owned.empty() && queue_slab_base_ != nullptr) {
+      s.bfs_owned.assign(s.bfs, s.bfs + passable_count_);
+      s.bfs = s.bfs_owned.data();
+    }
+    return;
+  }
   build_passable_adjacency();  // what the queue BFS it becomes expands over (between steps)
   // Distances per passable cell, and the current frontier (discovered, not expanded) is what
   // the queue holds.
@@ -202,7 +209,7 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
   s.frontier.clear();
   s.goal = s.target = goal;
   const int32_t i = passable_index_[size_t(goal)];
-  if (agent >= 0) {
+  if (agent >= 0 && bit_bfs_) {
     s.bfs_owned = {};
     s.frontier = {};
     s.bfs = bfs_slab_base_ + size_t(agent) * size_t(grid_->size());
@@ -229,8 +236,14 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
     s.bit_rows[0][0] = s.bit_rows[0][1] = grid_->y(goal);
     return;
   }
-  s.bfs_owned.assign(size_t(passable_count_), kUnseen16);
-  s.bfs = s.bfs_owned.data();
+  if (agent >= 0 && queue_slab_base_ != nullptr) {
+    s.bfs_owned = {};
+    s.bfs = queue_slab_base_ + size_t(agent) * size_t(passable_count_);
+    std::fill(s.bfs, s.bfs + passable_count_, kUnseen16);
+  } else {
+    s.bfs_owned.assign(size_t(passable_count_), kUnseen16);
+    s.bfs = s.bfs_owned.data();
+  }
   s.bits = nullptr;
   if (i < 0) {
     s.exhausted = true;
