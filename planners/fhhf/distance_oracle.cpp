@@ -216,6 +216,9 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     // first step: den312d's 244 tables 300, maze-128-128-10's 1,000 about 7,000).
     if (bfs_first_ && !bit_bfs_)
       queue_slab_base_ = huge_array(queue_slab_, size_t(passable) * goals.size());
+    if (bfs_first_ && !bit_bfs_ &&
+        size_t(passable) * goals.size() * sizeof(int32_t) <= kQueueSlabBytes)
+      queue_cells_ = huge_array(queue_slab_cells_, size_t(passable) * goals.size());
     if (bit_bfs_) {
       bfs_slab_base_ = huge_array(bfs_slab_, size_t(grid.size()) * goals.size());
       bit_words_ = (grid.width() + 63) / 64;

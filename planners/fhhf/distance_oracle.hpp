@@ -139,6 +139,8 @@ class DistanceOracle final : public Distances {
     std::vector<uint16_t> bfs_owned;
     std::vector<int32_t> frontier;
     size_t head = 0;
+    int32_t* queue = nullptr;  // else the queue: the agent's slice of queue_cells_ (up to tail)
+    size_t tail = 0;
     uint64_t* bits = nullptr;
     int32_t bit_lo = 0, bit_hi = -1;
     int32_t bit_rows[2][2] = {{0, -1}, {0, -1}};
@@ -287,6 +289,15 @@ class DistanceOracle final : public Distances {
   // table per passable cell, one slice per agent.
   std::unique_ptr<uint16_t[]> queue_slab_;
   uint16_t* queue_slab_base_ = nullptr;
+  // And, where those slices take at most kQueueSlabBytes, every agent's queue: a slice with
+  // room for every passable cell (each is queued at most once), so it never grows or compacts.
+  // A larger slab costs more than it saves: its huge pages are zeroed whole, while a search
+  // queues only the disk it floods (measured, random-1..3, one step: den312d's 2.4 MB, page
+  // faults 830-856 -> 477-499 and the first step 6.8 -> 5.4 ms; ht_chantry's 22 MB, faults
+  // 3,550-4,020 -> 990-1,020 but 30-43 -> 38-52 ms).
+  static constexpr size_t kQueueSlabBytes = size_t(8) << 20;
+  std::unique_ptr<int32_t[]> queue_slab_cells_;
+  int32_t* queue_cells_ = nullptr;
   // Bit-parallel BFS (bfs_first_ maps): the passable cells as row bitsets, words per row, and
   // the agents' bitsets (visited + two frontiers, 3 * rows * words each).
   std::vector<uint64_t> passable_bits_;

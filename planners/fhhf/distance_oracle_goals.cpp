@@ -80,6 +80,11 @@ void DistanceOracle::own_bfs(Search& s) {
       s.bfs_owned.assign(s.bfs, s.bfs + passable_count_);
       s.bfs = s.bfs_owned.data();
     }
+    if (s.queue != nullptr) {  // and the cells still to expand
+      s.frontier.assign(s.queue + s.head, s.queue + s.tail);
+      s.queue = nullptr;
+      s.head = s.tail = 0;
+    }
     return;
   }
   build_passable_adjacency();  // what the queue BFS it becomes expands over (between steps)
@@ -205,7 +210,8 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
   s.tiles_owned = {};
   s.open = {};
   s.exhausted = false;
-  s.head = 0;
+  s.head = s.tail = 0;
+  s.queue = nullptr;
   s.frontier.clear();
   s.goal = s.target = goal;
   const int32_t i = passable_index_[size_t(goal)];
@@ -250,6 +256,11 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
     return;
   }
   s.bfs[size_t(i)] = 0;
+  if (agent >= 0 && queue_cells_ != nullptr) {
+    s.queue = queue_cells_ + size_t(agent) * size_t(passable_count_);
+    s.queue[s.tail++] = i;
+    return;
+  }
   s.frontier.push_back(i);
 }
 
@@ -269,6 +280,28 @@ void DistanceOracle::bfs_expand(Search& s, size_t want) {
   const int32_t* offsets = passable_offsets_.data();
   const int32_t* adjacency = passable_adjacency_.data();
   int64_t expanded = 0;
+  if (s.queue != nullptr) {  // a slice with room for every passable cell: no compaction
+    int32_t* slice = s.queue;
+    size_t tail = s.tail;
+    while (s.head < tail && bfs[want] == kUnseen16) {
+      const int32_t c = slice[s.head++];
+      const uint16_t next = uint16_t(bfs[size_t(c)] + 1);
+      if (next >= kUnseen16 - 1) {  // as below
+        s.no_bfs = true;
+        break;
+      }
+      ++expanded;
+      for (int32_t k = offsets[c]; k < offsets[c + 1]; ++k) {
+        const int32_t n = adjacency[k];
+        if (bfs[size_t(n)] != kUnseen16) continue;
+        bfs[size_t(n)] = next;
+        slice[tail++] = n;
+      }
+    }
+    s.tail = tail;
+    s.expanded += expanded;
+    return;
+  }
   while (s.head < q.size() && bfs[want] == kUnseen16) {
     const int32_t c = q[s.head++];
     const uint16_t next = uint16_t(bfs[size_t(c)] + 1);
