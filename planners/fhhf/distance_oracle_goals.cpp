@@ -130,38 +130,26 @@ void DistanceOracle::bit_layer(Search& s) {
   int64_t found = 0;
   if (wpr == 1) {
     // Maps at most 64 wide (all the small benchmark maps): a row is one word, so the loop
-    // below without its word loop and edge tests, the same cells and distances. In two passes:
-    // the rows' bit operations without a branch (the compiler vectorizes them; the map's first
-    // and last rows are peeled off so no read leaves the buffers), then the distance writes.
+    // below without its word loop and edge tests, the same cells and distances.
     const int32_t width = grid_->width();
-    const uint64_t* __restrict pass = passable_bits_.data();
-    const uint64_t* __restrict f = front;
-    uint64_t* __restrict vis = visited;
-    uint64_t* __restrict out = next;
-    auto row_op = [&](int32_t r, uint64_t around) {
-      const uint64_t fresh = ((f[r] << 1) | (f[r] >> 1) | around) & pass[r] & ~vis[r];
-      out[r] = fresh;
-      vis[r] |= fresh;
-    };
-    const int32_t inner_lo = std::max(lo, 1), inner_hi = std::min(hi, rows - 2);
-    if (lo == 0) row_op(0, rows > 1 ? f[1] : 0);
-    for (int32_t r = inner_lo; r <= inner_hi; ++r) {
-      const uint64_t fresh = ((f[r] << 1) | (f[r] >> 1) | f[r - 1] | f[r + 1]) & pass[r] & ~vis[r];
-      out[r] = fresh;
-      vis[r] |= fresh;
-    }
-    if (hi == rows - 1 && rows > 1) row_op(rows - 1, f[rows - 2]);
+    const uint64_t* pass = passable_bits_.data();
     for (int32_t r = lo; r <= hi; ++r) {
-      const uint64_t fresh = out[r];
-      if (fresh == 0) continue;
-      new_lo = std::min(new_lo, r);
-      new_hi = r;
+      const uint64_t f = front[r];
+      uint64_t reach = (f << 1) | (f >> 1);
+      if (r > 0) reach |= front[r - 1];
+      if (r + 1 < rows) reach |= front[r + 1];
+      // Branch-free but for the distance writes: whether a row gains cells is data-dependent.
+      const uint64_t fresh = reach & pass[r] & ~visited[r];
+      next[r] = fresh;
+      visited[r] |= fresh;
       uint16_t* row = s.bfs + size_t(r) * size_t(width);
       // Counted in the loop: std::popcount is a library call on the baseline x86-64 target.
       for (uint64_t m = fresh; m != 0; m &= m - 1) {
         row[std::countr_zero(m)] = d;
         ++found;
       }
+      new_lo = fresh != 0 && r < new_lo ? r : new_lo;
+      new_hi = fresh != 0 ? r : new_hi;
     }
   } else {
     for (int32_t r = lo; r <= hi; ++r) {
