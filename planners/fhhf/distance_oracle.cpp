@@ -132,31 +132,35 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
                                int32_t bfs_first_cells)
     : grid_(&grid), goals_(goals.begin(), goals.end()), searches_(goals.size()) {
   if (uint64_t(grid.size()) > kCellMask) throw Error("fhhf distance oracle: map too large");
+  // Per-cell tables by rows (no divisions): this constructor is inside TNBE, and on the
+  // smallest maps it was most of reset().
+  const int32_t width = grid.width(), height = grid.height();
   x_.resize(size_t(grid.size()));
   y_.resize(size_t(grid.size()));
   // First tiles: a first query explores a band around a path of up to width + height cells,
   // which crosses about (w + h) / 4 tiles, a few wide; clamped to [16, 128].
-  first_tiles_ = uint32_t(std::clamp((grid.width() + grid.height()) / 4, 16, 128));
-  const int32_t tiles_per_row = (grid.width() + 7) / 8;
-  dir_size_ = size_t(tiles_per_row) * size_t((grid.height() + 7) / 8);
+  first_tiles_ = uint32_t(std::clamp((width + height) / 4, 16, 128));
+  const int32_t tiles_per_row = (width + 7) / 8;
+  dir_size_ = size_t(tiles_per_row) * size_t((height + 7) / 8);
   tile_code_.resize(size_t(grid.size()));
-  for (int32_t c = 0; c < grid.size(); ++c) {
-    x_[size_t(c)] = grid.x(c);
-    y_[size_t(c)] = grid.y(c);
-    const uint32_t tile = uint32_t((grid.y(c) / 8) * tiles_per_row + grid.x(c) / 8);
-    tile_code_[size_t(c)] = (tile << kTileShift) | uint32_t((grid.y(c) % 8) * 8 + grid.x(c) % 8);
-  }
-  const size_t w1 = size_t(grid.width()) + 1;
-  blocked_sum_.assign(w1 * (size_t(grid.height()) + 1), 0);
-  for (int32_t y = 0; y < grid.height(); ++y)
-    for (int32_t x = 0, row = 0; x < grid.width(); ++x) {
-      row += grid.passable(grid.id(x, y)) ? 0 : 1;
+  const size_t w1 = size_t(width) + 1;
+  blocked_sum_.resize(w1 * (size_t(height) + 1));
+  std::fill_n(blocked_sum_.begin(), w1, 0);
+  for (int32_t y = 0, c = 0; y < height; ++y) {
+    blocked_sum_[size_t(y + 1) * w1] = 0;
+    const uint32_t tile_row = uint32_t((y / 8) * tiles_per_row), in_row = uint32_t((y % 8) * 8);
+    for (int32_t x = 0, row = 0; x < width; ++x, ++c) {
+      x_[size_t(c)] = x;
+      y_[size_t(c)] = y;
+      tile_code_[size_t(c)] =
+          ((tile_row + uint32_t(x / 8)) << kTileShift) | (in_row + uint32_t(x % 8));
+      row += grid.passable(c) ? 0 : 1;
       blocked_sum_[size_t(y + 1) * w1 + size_t(x + 1)] =
           blocked_sum_[size_t(y) * w1 + size_t(x + 1)] + row;
     }
-  // The BFS mode's index of the passable cells, where every agent's table would fit.
-  int32_t passable = 0;
-  for (int32_t c = 0; c < grid.size(); ++c) passable += grid.passable(c) ? 1 : 0;
+  }
+  // The BFS mode's index of the passable cells (the grid's), where every agent's table would fit.
+  const int32_t passable = grid.num_passable();
   all_free_ = passable == grid.size();
   // Every search a BFS from the start: on small maps, and on sparse ones (at most a quarter of
   // the cells passable: orz900d, w_woundedcoast, brc202d), which are corridors where Manhattan
@@ -165,8 +169,26 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   // w_woundedcoast, 666-778 -> 338 ms on orz900d, 207-211 -> 137-168 ms on brc202d). Dense large
   // maps (the warehouses, the cities) keep the reverse A*: there its band is much smaller than
   // the map (the paper's point: 56-69 ms with it, 69-91 ms without).
-  const bool bfs_start = bfs_first_cells > 0 && (passable <= bfs_first_cells ||
-                                                 int64_t(passable) * 4 <= int64_t(grid.size()));
+  const bool sparse = int64_t(passable) * 4 <= int64_t(grid.size());
+  bool bfs_start = bfs_first_cells > 0 && (passable <= bfs_first_cells || sparse);
+  // The bit-parallel BFS costs a pass over the rows of its frontier's span per layer, the
+  // queue a visit per cell: where layers x rows x words (about (width + height) x height x
+  // words) exceed 4 x the passable cells, e.g. sparse 150 x 250 mansions with distances of
+  // hundreds, the queue is cheaper (measured: ht_mansion_n's first step doubled).
+  const int64_t words_per_row = (grid.width() + 63) / 64;
+  const bool bit_geometry = int64_t(grid.width() + grid.height()) * grid.height() * words_per_row <=
+                            4 * int64_t(passable);
+  // A small map searched by the queue BFS where Manhattan is already the true distance from
+  // the first landmark (the warehouses of at most 16,384 cells): there the reverse A*'s band
+  // along Manhattan is much smaller than the disk every BFS floods (measured, random-1, in
+  // process: warehouse-10-20-10-2-2's first step 27 -> 22 ms, warehouse-10-20-10-2-1's 14 ->
+  // 12 ms). Decided by the landmarks' probe itself (two map BFSes, which the A* would spend on
+  // it anyway), so the A* then has no landmarks, as it would have had.
+  bool manhattan_exact = false;
+  if (bfs_start && !sparse && !bit_geometry && landmarks > 0) {
+    manhattan_exact = manhattan_near_exact();
+    bfs_start = !manhattan_exact;
+  }
   const bool bfs_only =
       bfs_start && size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes;
   // Where every search is a BFS the heuristic only serves the fallback's estimates under a
@@ -175,32 +197,28 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   // The reverse A*'s first tables, untouched until an agent's first query; none where every
   // search is a BFS (init() then gives a table of its own, e.g. a test forcing the A*).
   if (!bfs_only) {
-    build_landmarks(landmarks);
+    if (!manhattan_exact) build_landmarks(landmarks);  // else it would drop them all
     dir_slab_base_ = huge_array(dir_slab_, goals.size() * dir_size_);
     tile_slab_base_ = huge_array(tile_slab_, goals.size() * first_tiles_ * kTileCells);
   }
   if (size_t(passable) * sizeof(uint16_t) * goals.size() <= kBfsMaxBytes) {
-    passable_index_.assign(size_t(grid.size()), -1);
-    for (int32_t c = 0; c < grid.size(); ++c)
-      if (grid.passable(c)) passable_index_[size_t(c)] = passable_count_++;
+    passable_index_ = grid.passable_index_data();
+    passable_count_ = passable;
     bfs_allowed_ = true;
     bfs_switch_ = std::max<int64_t>(kBfsSwitch, passable / 32);
     bfs_first_ = bfs_start;
-    passable_offsets_.reserve(size_t(passable_count_) + 1);
-    passable_offsets_.push_back(0);
-    for (int32_t c = 0; c < grid.size(); ++c) {
-      if (!grid.passable(c)) continue;
-      for (int32_t n : grid.neighbors(c)) passable_adjacency_.push_back(passable_index_[size_t(n)]);
-      passable_offsets_.push_back(int32_t(passable_adjacency_.size()));
-    }
-    // The bit-parallel BFS costs a pass over the rows of its frontier's span per layer, the
-    // queue a visit per cell: where layers x rows x words (about (width + height) x height x
-    // words) exceed 4 x the passable cells, e.g. sparse 150 x 250 mansions with distances of
-    // hundreds, the queue is cheaper (measured: ht_mansion_n's first step doubled).
-    const int64_t words_per_row = (grid.width() + 63) / 64;
-    bit_bfs_ =
-        bfs_first_ && int64_t(grid.width() + grid.height()) * grid.height() * words_per_row <=
-                          4 * int64_t(passable);
+    bit_bfs_ = bfs_first_ && bit_geometry;
+    // The queue BFS's adjacency; the bit-parallel one needs none (a search leaves it only for
+    // the lifelong goal cache, own_bfs, which builds it then).
+    if (!bit_bfs_) build_passable_adjacency();
+    // The queue BFS's tables where every search is one: slices of one allocation, on huge pages
+    // when it fills one (a fresh vector per agent was a page fault per 4 KiB of table in the
+    // first step: den312d's 244 tables 300, maze-128-128-10's 1,000 about 7,000).
+    if (bfs_first_ && !bit_bfs_)
+      queue_slab_base_ = huge_array(queue_slab_, size_t(passable) * goals.size());
+    if (bfs_first_ && !bit_bfs_ &&
+        size_t(passable) * goals.size() * sizeof(int32_t) <= kQueueSlabBytes)
+      queue_cells_ = huge_array(queue_slab_cells_, size_t(passable) * goals.size());
     if (bit_bfs_) {
       bfs_slab_base_ = huge_array(bfs_slab_, size_t(grid.size()) * goals.size());
       bit_words_ = (grid.width() + 63) / 64;
@@ -208,11 +226,60 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
       passable_bits_.assign(words, 0);
       for (int32_t c = 0; c < grid.size(); ++c)
         if (grid.passable(c))
-          passable_bits_[size_t(grid.y(c)) * size_t(bit_words_) + size_t(grid.x(c) / 64)] |=
-              uint64_t(1) << (grid.x(c) % 64);
+          passable_bits_[size_t(y_[size_t(c)]) * size_t(bit_words_) + size_t(x_[size_t(c)] / 64)] |=
+              uint64_t(1) << (x_[size_t(c)] % 64);
       bits_slab_base_ = huge_array(bits_slab_, 3 * words * goals.size());
     }
   }
+}
+
+void DistanceOracle::build_passable_adjacency() {
+  if (!passable_offsets_.empty()) return;
+  passable_offsets_.reserve(size_t(passable_count_) + 1);
+  passable_adjacency_.reserve(size_t(passable_count_) * 4);
+  passable_offsets_.push_back(0);
+  for (int32_t c = 0; c < grid_->size(); ++c) {
+    if (!grid_->passable(c)) continue;
+    for (int32_t n : grid_->neighbors(c)) passable_adjacency_.push_back(passable_index_[size_t(n)]);
+    passable_offsets_.push_back(int32_t(passable_adjacency_.size()));
+  }
+}
+
+// build_landmarks' decision after its first landmark, alone: the first passable cell's farthest
+// cell, and whether the true distances from it exceed Manhattan by at most kLandmarkGain on
+// average. The same two BFSes, in the same order, so the same answer.
+bool DistanceOracle::manhattan_near_exact() const {
+  const int32_t cells = grid_->size();
+  int32_t first = -1;
+  for (int32_t c = 0; c < cells && first < 0; ++c)
+    if (grid_->passable(c)) first = c;
+  if (first < 0) return true;
+  std::vector<int32_t> dist(static_cast<size_t>(cells));
+  std::vector<int32_t> queue;
+  queue.reserve(size_t(cells));
+  auto bfs = [&](int32_t from) {
+    std::fill(dist.begin(), dist.end(), -1);
+    queue.clear();
+    dist[size_t(from)] = 0;
+    queue.push_back(from);
+    for (size_t h = 0; h < queue.size(); ++h) {
+      const int32_t u = queue[h];
+      for (int32_t v : grid_->neighbors(u))
+        if (dist[size_t(v)] < 0) {
+          dist[size_t(v)] = dist[size_t(u)] + 1;
+          queue.push_back(v);
+        }
+    }
+  };
+  bfs(first);
+  const int32_t landmark = queue.back();
+  bfs(landmark);
+  int64_t sum_dist = 0, sum_manhattan = 0;
+  for (int32_t c : queue) {
+    sum_dist += dist[size_t(c)];
+    sum_manhattan += manhattan(c, landmark);
+  }
+  return double(sum_dist) <= kLandmarkGain * double(sum_manhattan);
 }
 
 // Farthest-first landmarks: the first is the cell farthest from the first passable cell, each
@@ -472,7 +539,7 @@ int32_t DistanceOracle::search(int agent, int32_t cell) {
     // Not searched yet: a query with a free rectangle to the goal needs no search (empty maps).
     if (const int32_t d = free_box(cell, goals_[size_t(agent)]); d >= 0) return d;
     if (bfs_first_ && !s.no_bfs) {
-      init_bfs(s, goals_[size_t(agent)], bit_bfs_ ? agent : -1);
+      init_bfs(s, goals_[size_t(agent)], agent);
       return bfs_get(agent, s, cell);
     }
     init(agent, s, goals_[size_t(agent)]);

@@ -70,11 +70,24 @@ void DistanceOracle::set_goal(int agent, int32_t goal) {
   }
   // Otherwise a fresh search: a lazy BFS where the tables fit, else the reverse A* in the
   // agent's slab slice at its next query.
-  if (bfs_allowed_) init_bfs(s, goal, bit_bfs_ ? agent : -1);
+  if (bfs_allowed_) init_bfs(s, goal, bfs_first_ ? agent : -1);
 }
 
-void DistanceOracle::own_bfs(Search& s) const {
-  if (s.bits == nullptr) return;
+void DistanceOracle::own_bfs(Search& s) {
+  if (s.bits == nullptr) {
+    // A queue BFS in its slice of queue_slab_: the distances move into a vector of its own.
+    if (s.bfs != nullptr && s.bfs_owned.empty() && queue_slab_base_ != nullptr) {
+      s.bfs_owned.assign(s.bfs, s.bfs + passable_count_);
+      s.bfs = s.bfs_owned.data();
+    }
+    if (s.queue != nullptr) {  // and the cells still to expand
+      s.frontier.assign(s.queue + s.head, s.queue + s.tail);
+      s.queue = nullptr;
+      s.head = s.tail = 0;
+    }
+    return;
+  }
+  build_passable_adjacency();  // what the queue BFS it becomes expands over (between steps)
   // Distances per passable cell, and the current frontier (discovered, not expanded) is what
   // the queue holds.
   s.bfs_owned.assign(size_t(passable_count_), kUnseen16);
@@ -185,11 +198,12 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
   s.tiles_owned = {};
   s.open = {};
   s.exhausted = false;
-  s.head = 0;
+  s.head = s.tail = 0;
+  s.queue = nullptr;
   s.frontier.clear();
   s.goal = s.target = goal;
   const int32_t i = passable_index_[size_t(goal)];
-  if (agent >= 0) {
+  if (agent >= 0 && bit_bfs_) {
     s.bfs_owned = {};
     s.frontier = {};
     s.bfs = bfs_slab_base_ + size_t(agent) * size_t(grid_->size());
@@ -216,14 +230,25 @@ void DistanceOracle::init_bfs(Search& s, int32_t goal, int agent) {
     s.bit_rows[0][0] = s.bit_rows[0][1] = grid_->y(goal);
     return;
   }
-  s.bfs_owned.assign(size_t(passable_count_), kUnseen16);
-  s.bfs = s.bfs_owned.data();
+  if (agent >= 0 && queue_slab_base_ != nullptr) {
+    s.bfs_owned = {};
+    s.bfs = queue_slab_base_ + size_t(agent) * size_t(passable_count_);
+    std::fill(s.bfs, s.bfs + passable_count_, kUnseen16);
+  } else {
+    s.bfs_owned.assign(size_t(passable_count_), kUnseen16);
+    s.bfs = s.bfs_owned.data();
+  }
   s.bits = nullptr;
   if (i < 0) {
     s.exhausted = true;
     return;
   }
   s.bfs[size_t(i)] = 0;
+  if (agent >= 0 && queue_cells_ != nullptr) {
+    s.queue = queue_cells_ + size_t(agent) * size_t(passable_count_);
+    s.queue[s.tail++] = i;
+    return;
+  }
   s.frontier.push_back(i);
 }
 
@@ -243,6 +268,28 @@ void DistanceOracle::bfs_expand(Search& s, size_t want) {
   const int32_t* offsets = passable_offsets_.data();
   const int32_t* adjacency = passable_adjacency_.data();
   int64_t expanded = 0;
+  if (s.queue != nullptr) {  // a slice with room for every passable cell: no compaction
+    int32_t* slice = s.queue;
+    size_t tail = s.tail;
+    while (s.head < tail && bfs[want] == kUnseen16) {
+      const int32_t c = slice[s.head++];
+      const uint16_t next = uint16_t(bfs[size_t(c)] + 1);
+      if (next >= kUnseen16 - 1) {  // as below
+        s.no_bfs = true;
+        break;
+      }
+      ++expanded;
+      for (int32_t k = offsets[c]; k < offsets[c + 1]; ++k) {
+        const int32_t n = adjacency[k];
+        if (bfs[size_t(n)] != kUnseen16) continue;
+        bfs[size_t(n)] = next;
+        slice[tail++] = n;
+      }
+    }
+    s.tail = tail;
+    s.expanded += expanded;
+    return;
+  }
   while (s.head < q.size() && bfs[want] == kUnseen16) {
     const int32_t c = q[s.head++];
     const uint16_t next = uint16_t(bfs[size_t(c)] + 1);
