@@ -139,6 +139,8 @@ class DistanceOracle final : public Distances {
     std::vector<uint16_t> bfs_owned;
     std::vector<int32_t> frontier;
     size_t head = 0;
+    int32_t* queue = nullptr;  // else the queue: the agent's slice of queue_cells_ (up to tail)
+    size_t tail = 0;
     uint64_t* bits = nullptr;
     int32_t bit_lo = 0, bit_hi = -1;
     int32_t bit_rows[2][2] = {{0, -1}, {0, -1}};
@@ -173,7 +175,8 @@ class DistanceOracle final : public Distances {
   int32_t search(int agent, int32_t cell);
   void init(int agent, Search& s, int32_t goal);
   // Lazy BFS mode (distance_oracle_goals.cpp).
-  // `agent` >= 0: bit-parallel in the agent's slab slices (bit_bfs_), else in vectors of its own.
+  // `agent` >= 0: in the agent's slab slices (bit-parallel where bit_bfs_, else the queue BFS's
+  // table in queue_slab_), else in vectors of its own.
   void init_bfs(Search& s, int32_t goal, int agent = -1);
   int32_t bfs_get(int agent, Search& s, int32_t cell);
   int32_t bfs_known(const Search& s, int32_t cell) const;
@@ -184,7 +187,7 @@ class DistanceOracle final : public Distances {
   void bit_layer(Search& s);
   // Moves a search out of the shared slabs into vectors of its own (before the goal cache
   // keeps it: the agent's slab slices go to its next search).
-  void own_bfs(Search& s) const;
+  void own_bfs(Search& s);
   // Finds or inserts (value -1 = new, never seen); may move the tiles (earlier pointers dangle).
   int32_t* slot(Search& s, int32_t cell) {
     const uint32_t code = tile_code_[size_t(cell)];
@@ -241,6 +244,7 @@ class DistanceOracle final : public Distances {
     return h;
   }
   void build_landmarks(int wanted);
+  bool manhattan_near_exact() const;  // build_landmarks' probe alone (see the constructor)
 
   const Grid* grid_;
   std::vector<int32_t> goals_;
@@ -270,14 +274,30 @@ class DistanceOracle final : public Distances {
   // done).
   struct GoalCache;
   std::shared_ptr<GoalCache> goal_cache_;
-  std::vector<int32_t> passable_index_;  // cell -> index among passable cells, -1 blocked (BFS)
-  // Neighbours in passable-index space (CSR), so the BFS never maps cells back and forth.
+  // Cell -> index among passable cells, -1 blocked (BFS): the grid's; null where no BFS fits.
+  const int32_t* passable_index_ = nullptr;
+  // Neighbours in passable-index space (CSR), so the BFS never maps cells back and forth. Only
+  // the queue BFS uses them (build_passable_adjacency).
   std::vector<int32_t> passable_offsets_, passable_adjacency_;
+  void build_passable_adjacency();
   // Small maps (bfs_first_): every agent's BFS table (per cell of the grid), one slice per agent,
   // allocated once untouched and advised onto huge pages (a fresh vector per agent was hundreds of
   // page faults in the first step, contended between the threads).
   std::unique_ptr<uint16_t[]> bfs_slab_;
   uint16_t* bfs_slab_base_ = nullptr;
+  // The same for the queue BFS (bfs_first_ maps without the bit-parallel one): every agent's
+  // table per passable cell, one slice per agent.
+  std::unique_ptr<uint16_t[]> queue_slab_;
+  uint16_t* queue_slab_base_ = nullptr;
+  // And, where those slices take at most kQueueSlabBytes, every agent's queue: a slice with
+  // room for every passable cell (each is queued at most once), so it never grows or compacts.
+  // A larger slab costs more than it saves: its huge pages are zeroed whole, while a search
+  // queues only the disk it floods (measured, random-1..3, one step: den312d's 2.4 MB, page
+  // faults 830-856 -> 477-499 and the first step 6.8 -> 5.4 ms; ht_chantry's 22 MB, faults
+  // 3,550-4,020 -> 990-1,020 but 30-43 -> 38-52 ms).
+  static constexpr size_t kQueueSlabBytes = size_t(8) << 20;
+  std::unique_ptr<int32_t[]> queue_slab_cells_;
+  int32_t* queue_cells_ = nullptr;
   // Bit-parallel BFS (bfs_first_ maps): the passable cells as row bitsets, words per row, and
   // the agents' bitsets (visited + two frontiers, 3 * rows * words each).
   std::vector<uint64_t> passable_bits_;
