@@ -34,14 +34,19 @@ Solution LnsRefiner::to_solution(const std::vector<Path>& paths) {
 }
 
 LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t seed,
-                                       int64_t max_iterations, int max_subset,
-                                       const Budget& budget) {
+                                       int64_t max_iterations, int max_subset, const Budget& budget,
+                                       int64_t max_expansions) {
   const Instance& inst = *instance_;
   const int n = inst.num_agents();
   Outcome out;
   out.paths = input;
   std::vector<Path>& paths = out.paths;
-  kernels::PathReservationTable table(*inst.grid, paths);
+  if (table_) {
+    table_->reset(paths);
+  } else {
+    table_.emplace(*inst.grid, paths);
+  }
+  kernels::PathReservationTable& table = *table_;
   for (int i = 0; i < n; ++i) table.add(i);
 
   SplitMix64 rng(seed);
@@ -53,8 +58,10 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
   const int k = std::max(
       1, std::min<int>(1 + int(rng.below(uint64_t(std::max(1, max_subset)))), std::max(1, n / 4)));
   std::vector<Path> fresh(static_cast<size_t>(k));
+  const int64_t expansions_before = astar_.expansions();
+  auto expansions_left = [&] { return max_expansions - (astar_.expansions() - expansions_before); };
   for (int base = 0; base + k <= n && out.iterations < max_iterations; base += k) {
-    if (budget.expired()) break;
+    if (budget.expired() || expansions_left() <= 0) break;
     ++out.iterations;
     const std::span<const int> subset(order.data() + base, size_t(k));
     int64_t old_cost = 0;
@@ -67,7 +74,8 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
     for (int i : subset) remaining_lb += dist_->get(i, inst.starts[size_t(i)]);
     int64_t new_cost = 0;
     int planned = 0;
-    std::vector<Path> kept(static_cast<size_t>(k));
+    std::vector<Path>& kept = kept_;
+    kept.resize(static_cast<size_t>(k));
     for (int s = 0; s < k; ++s) kept[size_t(s)] = std::move(paths[size_t(subset[size_t(s)])]);
     bool ok = true;
     for (int s = 0; s < k; ++s) {
@@ -77,7 +85,8 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
       const int64_t bound = old_cost - new_cost - remaining_lb;
       auto d = [&](int32_t c) { return dist_->get(i, c); };
       if (!astar_.plan_to_goal(*inst.grid, inst.starts[size_t(i)], inst.goals[size_t(i)], d, table,
-                               int(std::min<int64_t>(bound, 1 << 30)), budget, fresh[size_t(s)])) {
+                               int(std::min<int64_t>(bound, 1 << 30)), budget, fresh[size_t(s)],
+                               expansions_left())) {
         ok = false;
         break;
       }
@@ -99,6 +108,7 @@ LnsRefiner::Outcome LnsRefiner::refine(const std::vector<Path>& input, uint64_t 
     }
   }
   for (const Path& p : paths) out.soc += cost(p);
+  out.expansions = astar_.expansions() - expansions_before;
   return out;
 }
 

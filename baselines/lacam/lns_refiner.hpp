@@ -6,6 +6,8 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include "mapfbench/budget.hpp"
@@ -25,12 +27,19 @@ class LnsRefiner {
     int64_t soc = 0;
     int64_t iterations = 0;  // subsets re-planned
     int64_t accepted = 0;    // of which kept
+    int64_t expansions = 0;  // space-time A* nodes the pass expanded
   };
 
   // One pass over the agents in subsets (a random permutation cut into subsets of a random size
-  // in [1, max_subset]), at most `max_iterations` subsets. Deterministic for a seed.
+  // in [1, max_subset]), at most `max_iterations` subsets and about `max_expansions` space-time
+  // A* expansions (a subset whose searches would pass it fails and is rolled back; the pass then
+  // ends). Deterministic for a seed: both bounds are counts.
   Outcome refine(const std::vector<Path>& paths, uint64_t seed, int64_t max_iterations,
-                 int max_subset, const Budget& budget);
+                 int max_subset, const Budget& budget,
+                 int64_t max_expansions = std::numeric_limits<int64_t>::max());
+
+  // Space-time A* nodes expanded by every pass so far (for measurements).
+  int64_t expansions() const { return astar_.expansions(); }
 
   // Paths (trimmed at each agent's final arrival) <-> configurations.
   static std::vector<Path> to_paths(const Instance& instance, const Solution& solution);
@@ -41,6 +50,9 @@ class LnsRefiner {
   const Instance* instance_;
   DistanceTable* dist_;
   kernels::SpaceTimeAstar astar_;
+  // Reused from pass to pass (reset, not rebuilt: a grid's worth of per-cell lists).
+  std::optional<kernels::PathReservationTable> table_;
+  std::vector<Path> kept_;
 };
 
 }  // namespace mapfbench::baselines
