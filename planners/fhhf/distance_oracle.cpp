@@ -126,6 +126,24 @@ T* huge_array(std::unique_ptr<T[]>& owner, size_t count) {
   return reinterpret_cast<T*>(aligned);
 }
 
+// A BFS from `from` over its component: dist[c] (-1 where unreached) and the cells in BFS order
+// in `queue` (its last cell is a farthest one). The landmark probes below share it.
+void bfs_all(const Grid& grid, int32_t from, std::vector<int32_t>& dist,
+             std::vector<int32_t>& queue) {
+  std::fill(dist.begin(), dist.end(), -1);
+  queue.clear();
+  dist[size_t(from)] = 0;
+  queue.push_back(from);
+  for (size_t h = 0; h < queue.size(); ++h) {
+    const int32_t u = queue[h];
+    for (int32_t v : grid.neighbors(u))
+      if (dist[size_t(v)] < 0) {
+        dist[size_t(v)] = dist[size_t(u)] + 1;
+        queue.push_back(v);
+      }
+  }
+}
+
 }  // namespace
 
 DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals, int landmarks,
@@ -257,20 +275,7 @@ bool DistanceOracle::manhattan_near_exact() const {
   std::vector<int32_t> dist(static_cast<size_t>(cells));
   std::vector<int32_t> queue;
   queue.reserve(size_t(cells));
-  auto bfs = [&](int32_t from) {
-    std::fill(dist.begin(), dist.end(), -1);
-    queue.clear();
-    dist[size_t(from)] = 0;
-    queue.push_back(from);
-    for (size_t h = 0; h < queue.size(); ++h) {
-      const int32_t u = queue[h];
-      for (int32_t v : grid_->neighbors(u))
-        if (dist[size_t(v)] < 0) {
-          dist[size_t(v)] = dist[size_t(u)] + 1;
-          queue.push_back(v);
-        }
-    }
-  };
+  auto bfs = [&](int32_t from) { bfs_all(*grid_, from, dist, queue); };
   bfs(first);
   const int32_t landmark = queue.back();
   bfs(landmark);
@@ -295,20 +300,7 @@ void DistanceOracle::build_landmarks(int wanted) {
   std::vector<int32_t> queue;
   queue.reserve(size_t(cells));
   std::vector<int32_t> nearest(size_t(cells), std::numeric_limits<int32_t>::max());
-  auto bfs = [&](int32_t from) {
-    std::fill(dist.begin(), dist.end(), -1);
-    queue.clear();
-    dist[size_t(from)] = 0;
-    queue.push_back(from);
-    for (size_t h = 0; h < queue.size(); ++h) {
-      const int32_t u = queue[h];
-      for (int32_t v : grid_->neighbors(u))
-        if (dist[size_t(v)] < 0) {
-          dist[size_t(v)] = dist[size_t(u)] + 1;
-          queue.push_back(v);
-        }
-    }
-  };
+  auto bfs = [&](int32_t from) { bfs_all(*grid_, from, dist, queue); };
   // The farthest cell from `first`'s component is the first landmark.
   bfs(first);
   int32_t next = queue.back();
