@@ -18,8 +18,12 @@ std::optional<Clock::time_point> after(Clock::time_point start, double ms) {
   if (ms <= 0) return start;
   // Half the clock's remaining range (about a century): far beyond any run, and far enough
   // inside the tick type that the conversion below cannot round over its edge.
-  const double room_ms =
-      std::chrono::duration<double, std::milli>(Clock::time_point::max() - start).count() / 2;
+  // In doubles: `max() - start` in ticks overflows for a start before the clock's epoch (the
+  // steady clock counts from boot, so an hour ago is before it on a machine up for less).
+  using Ms = std::chrono::duration<double, std::milli>;
+  const double room_ms = (Ms(Clock::time_point::max().time_since_epoch()).count() -
+                          Ms(start.time_since_epoch()).count()) /
+                         2;
   if (!(ms < room_ms)) return std::nullopt;
   return start +
          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(ms));
