@@ -203,9 +203,15 @@ TimedSolve solve_timed(const RunSpec& spec, Planner& planner, const Instance& in
   TimedSolve s;
   // The harness owns the threads: the planner's TBB work runs inside this arena.
   tbb::task_arena arena(std::max(1, spec.threads));
+  // A task_arena is set up at its first use; with one thread gather_workers does not use it, so
+  // that set-up (allocations inside TBB) would be the first microseconds of the clock.
+  arena.initialize();
   Budget budget = Budget::seconds(spec.time_limit_s);
   if (spec.step_time_limit_ms) budget.with_step_time_limit(*spec.step_time_limit_ms);
   gather_workers(arena, spec.threads);
+  // The process counters (a getrusage call, microseconds on a virtual machine) are read outside
+  // the clock: on the smallest instances that was a sizeable part of a whole TNBE.
+  const ProcessCounters before = ProcessCounters::now();
   obs.restart();
   if (spec.refine_budget_s) {
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -214,7 +220,6 @@ TimedSolve solve_timed(const RunSpec& spec, Planner& planner, const Instance& in
       budget.impose_deadline(std::max(Clock::now(), until));
     };
   }
-  const ProcessCounters before = ProcessCounters::now();
   try {
     arena.execute([&] { s.result = planner.solve(instance, budget, obs); });
   } catch (const std::exception& e) {
