@@ -155,6 +155,17 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   const int32_t width = grid.width(), height = grid.height();
   x_.resize(size_t(grid.size()));
   y_.resize(size_t(grid.size()));
+  // A map without a blocked cell (the empty maps): every distance is Manhattan (get, peek and
+  // set_goal answer from the coordinates alone), so no search structure is built at all.
+  all_free_ = grid.num_passable() == grid.size();
+  if (all_free_) {
+    for (int32_t y = 0, c = 0; y < height; ++y)
+      for (int32_t x = 0; x < width; ++x, ++c) {
+        x_[size_t(c)] = x;
+        y_[size_t(c)] = y;
+      }
+    return;
+  }
   // First tiles: a first query explores a band around a path of up to width + height cells,
   // which crosses about (w + h) / 4 tiles, a few wide; clamped to [16, 128].
   first_tiles_ = uint32_t(std::clamp((width + height) / 4, 16, 128));
@@ -179,7 +190,6 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
   }
   // The BFS mode's index of the passable cells (the grid's), where every agent's table would fit.
   const int32_t passable = grid.num_passable();
-  all_free_ = passable == grid.size();
   // Every search a BFS from the start: on small maps, and on sparse ones (at most a quarter of
   // the cells passable: orz900d, w_woundedcoast, brc202d), which are corridors where Manhattan
   // steers a reverse A* badly and its first query floods about the disk a BFS settles, at a heap
@@ -506,6 +516,7 @@ int32_t DistanceOracle::local_search(Search& s, int32_t cell) {
 }
 
 int32_t DistanceOracle::peek(int agent, int32_t cell) const {
+  if (all_free_) return manhattan(cell, goals_[size_t(agent)]);
   const Search& s = searches_[size_t(agent)];
   const int32_t k = s.dir == nullptr && s.bfs == nullptr ? -1 : known(s, cell);
   return k >= 0 ? k : free_box(cell, goals_[size_t(agent)]);

@@ -33,6 +33,10 @@ struct DistanceOracle::GoalCache {
 
 void DistanceOracle::set_goal(int agent, int32_t goal) {
   if (goals_[size_t(agent)] == goal) return;
+  if (all_free_) {  // Manhattan from the coordinates: nothing searched, nothing to keep
+    goals_[size_t(agent)] = goal;
+    return;
+  }
   if (!goal_cache_) goal_cache_ = std::make_shared<GoalCache>();
   GoalCache& cache = *goal_cache_;
   Search& s = searches_[size_t(agent)];
