@@ -1,4 +1,4 @@
-# Time to first action on every MovingAI map: fhhf (the paper's defaults, H = 10) against
+# Time to first action on every MovingAI map: fhhf (its defaults, H = 10) against
 # `lacam` (LaCAM2's defaults) at N = 10 % of the free cells (at most 1000), scenarios random-1..5:
 # 30 maps x 5 scenarios x 2 planners = 300 runs. The ratio of interest is fhhf's TNBE over
 # lacam's on the same instance (docs/fhhf.md, "At scale"). For measurements, prefer

@@ -56,10 +56,11 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
       horizon_(params.get<int>("horizon", 10, "planning horizon H (timesteps)", at_least(1))),
       full_horizon_(horizon_),
       ramp_horizon_(params.get<int>(
-          "ramp_horizon", 0,
+          "ramp_horizon", 1,
           "horizon of the first step, doubled every step up to `horizon` (0: every step plans "
-          "`horizon` steps, the paper). The first action then costs a short plan instead of H "
-          "steps for every agent (TNBE); the refiner is skipped while the horizon is short",
+          "`horizon` steps, as the paper and its configs). The first action then costs a short "
+          "plan instead of H steps for every agent (TNBE); the refiner is skipped while the "
+          "horizon is short",
           at_least(0))),
       max_steps_(params.get<int>("max_steps", 20000, "step limit before giving up", at_least(1))),
       replan_rounds_(params.get<int>(

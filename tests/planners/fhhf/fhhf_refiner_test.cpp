@@ -204,13 +204,16 @@ TEST(FhhfRamp, PlansTheFirstStepAtTheShortHorizonAndSkipsTheRefinerWhileRamping)
     EXPECT_FALSE(out.violation);
     return out.result;
   };
-  const PlanResult off = with(plus, {});
-  const PlanResult zero = with(plus, {{"ramp_horizon", "0"}});
+  const PlanResult defaults = with(plus, {});
+  const PlanResult one = with(plus, {{"ramp_horizon", "1"}});
+  const PlanResult off = with(plus, {{"ramp_horizon", "0"}});          // every step plans H
   const PlanResult long_ramp = with(plus, {{"ramp_horizon", "10"}});  // starts at H: no ramp
   const PlanResult ramp = with(plus, {{"ramp_horizon", "2"}});        // H = 2, 4, 8, then 10
-  const PlanResult short_h = with(plus, {{"horizon", "2"}, {"refiner", "none"}});
+  const PlanResult short_h =
+      with(plus, {{"horizon", "2"}, {"refiner", "none"}, {"ramp_horizon", "0"}});
   ASSERT_GT(ramp.solution.size(), 4u);
-  EXPECT_TRUE(off.solution == zero.solution) << "ramp_horizon 0 is not the default";
+  EXPECT_TRUE(defaults.solution == one.solution) << "ramp_horizon 1 is not the default";
+  EXPECT_FALSE(one.solution == ramp.solution);
   EXPECT_TRUE(off.solution == long_ramp.solution) << "a ramp starting at H changed the run";
   EXPECT_FALSE(off.solution == ramp.solution) << "the ramp changed nothing";
   // The first step is the one a 2-step horizon without refinement plans.

@@ -15,11 +15,12 @@ using testing::run_fhhf;
 
 TEST(FhhfScenario, TwoHeadOnPairsFarApartAreTwoIndependentGroups) {
   // Two head-on pairs 22 cells apart: within H = 3 their reachable regions cannot meet, so the
-  // reachability grouper must give two groups of two, not one group of four.
+  // reachability grouper must give two groups of two, not one group of four. The first step
+  // plans all H steps (no ramp), so it is the step whose groups are counted.
   auto grid = grid_from_rows(std::vector<std::string>(5, std::string(40, '.')));
   const Instance inst =
       make_instance(grid, {{2, 2}, {8, 2}, {30, 2}, {36, 2}}, {{8, 2}, {2, 2}, {36, 2}, {30, 2}});
-  auto planner = make_fhhf({{"horizon", "3"}});
+  auto planner = make_fhhf({{"horizon", "3"}, {"ramp_horizon", "0"}});
   planner->reset(inst);
   planner->step(Budget::unlimited());
   const Json stats = planner->stats();
@@ -27,7 +28,7 @@ TEST(FhhfScenario, TwoHeadOnPairsFarApartAreTwoIndependentGroups) {
   EXPECT_EQ(stats["largest_group_max"].get<int>(), 2) << stats.dump();
 
   // single_group puts all four into one group: the no-factorization ablation.
-  auto single = make_fhhf({{"horizon", "3"}, {"grouper", "single_group"}});
+  auto single = make_fhhf({{"horizon", "3"}, {"ramp_horizon", "0"}, {"grouper", "single_group"}});
   single->reset(inst);
   single->step(Budget::unlimited());
   EXPECT_EQ(single->stats()["largest_group_max"].get<int>(), 4);
