@@ -24,6 +24,11 @@ void FhhfPlanner::set_goals(std::span<const int32_t> goals) {
   if (changed) {
     best_distance_sum_ = std::numeric_limits<int64_t>::max();
     stalled_ = 0;
+    // A rescue plans to fixed goals: its plan ends here, and lifelong runs get none.
+    rescue_plan_.clear();
+    rescue_next_ = 0;
+    rescue_due_ = false;
+    rescue_tried_ = true;
   }
 }
 

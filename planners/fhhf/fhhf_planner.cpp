@@ -105,6 +105,14 @@ FhhfPlanner::FhhfPlanner(Params& params, const Context& ctx)
           "landmarks", 8,
           "landmarks of the distance oracle's heuristic (one BFS each, once per run; 0: "
           "Manhattan only). Distances stay exact whatever the value",
+          at_least(0))),
+      rescue_after_(params.get<int>(
+          "rescue_after", 32,
+          "after the livelock guard has handed control to the fallback this many times in a "
+          "run (a livelock neither the stages nor PIBT get out of, e.g. one-wide mazes), one "
+          "LaCAM search (the `lacam` baseline's defaults) from the current configuration, "
+          "within what is left of the run's time limit, and its plan executed to the goals. "
+          "Not under a per-step time limit, not after a goal change (0: never)",
           at_least(0))) {
   individual_ = make_component<IndividualPlanner>(params, ctx, "balanced_greedy",
                                                   "stage 1: individual H-step planner");
@@ -167,6 +175,9 @@ void FhhfPlanner::reset(const Instance& instance) {
   replanner_->begin_run(n, horizon_);
   refiner_->begin_run(n, full_horizon_);  // it runs only at the full horizon
   guide_->begin_run(instance);
+  rescue_plan_.clear();
+  rescue_next_ = 0;
+  rescue_due_ = rescue_tried_ = false;
 }
 
 int FhhfPlanner::ramp_step_horizon(int t) const {
@@ -228,7 +239,9 @@ const Config& FhhfPlanner::step(const Budget& budget) {
   step_budget_ = &budget;
   priorities_.advance(current_, goals_);
   if (horizon_ != full_horizon_) set_step_horizon(ramp_step_horizon(t_));  // the ramp, if any
+  if (rescue_next_ < rescue_plan_.size()) return rescue_step(t0, ms);
   const bool watched = watch_progress(budget);
+  if (rescue_due_ && rescue(budget)) return rescue_step(t0, ms);
   if (hold_ > 0) return finish_step(t0, ms, kHeld);
   if (!watched) return finish_step(t0, ms, kLate);
   if (dense_skip_ > 0) return finish_step(t0, ms, kDenseSkip);
@@ -295,6 +308,9 @@ bool FhhfPlanner::watch_progress(const Budget& budget) {
   }
   if (++stalled_ < stall_steps_ || hold_ > 0) return true;
   ++totals_.stall_fallbacks;
+  if (rescue_after_ > 0 && !rescue_tried_ && totals_.stall_fallbacks >= rescue_after_ &&
+      !budget.has_step_time_limit())
+    rescue_due_ = true;
   stalled_ = 0;
   hold_ = fallback_hold_ < 0 ? horizon_ : fallback_hold_;
   return true;
@@ -747,6 +763,8 @@ Json FhhfPlanner::stats() const {
   j["refiner"] = refiner_->stats();
   j["guided_steps"] = totals_.guided_steps;
   j["guide"] = guide_->stats();
+  j["rescue_searches"] = totals_.rescue_searches;
+  j["rescue_steps"] = totals_.rescue_steps;
   j["distance_expansions"] = dist_ ? dist_->total_expansions() : 0;
   j["distance_landmarks"] = dist_ ? dist_->num_landmarks() : 0;
   j["distance_bfs_agents"] = dist_ ? dist_->bfs_searches() : 0;

@@ -84,6 +84,10 @@ class FhhfPlanner final : public OnlinePlanner {
   void fallback_step();
   bool pibt_step();
   bool merge_first_step();
+  // The rescue (fhhf_rescue.cpp, not in the paper): LaCAM from the current configuration once
+  // the livelock guard has fired `rescue_after` times; its plan is then executed step by step.
+  bool rescue(const Budget& budget);
+  const Config& rescue_step(Clock::time_point t0, std::array<double, kNumStages>& ms);
 
   // Parameters and components.
   uint64_t seed_;
@@ -100,6 +104,7 @@ class FhhfPlanner final : public OnlinePlanner {
   int dense_recheck_;
   int stall_steps_;
   int landmarks_;
+  int rescue_after_;  // livelock-guard firings before the LaCAM rescue (0: never)
   std::unique_ptr<IndividualPlanner> individual_;
   std::unique_ptr<IndividualPlanner> replanner_;  // stage-2 replanning around committed agents
   std::unique_ptr<ConflictDetector> detector_;
@@ -155,6 +160,13 @@ class FhhfPlanner final : public OnlinePlanner {
   std::vector<int> failed_group_;
   std::vector<int> order_;
   std::vector<int32_t> goal_dist_;  // watch_progress: each agent's distance where it stands
+  // The rescue's plan (its first configuration is where it started) and the next one to
+  // execute; due: the guard has fired often enough; tried: at most one search per run, and
+  // none once goals have changed (lifelong runs).
+  std::vector<Config> rescue_plan_;
+  size_t rescue_next_ = 0;
+  bool rescue_due_ = false;
+  bool rescue_tried_ = false;
 
   // Statistics since reset().
   struct Totals {
@@ -177,6 +189,8 @@ class FhhfPlanner final : public OnlinePlanner {
     int64_t deadline_fallbacks = 0;   // steps cut short by the per-step time limit (late())
     int64_t fallback_estimates = 0;   // fallback distances estimated to end a step in time
     int64_t guided_steps = 0;         // steps whose window the guide gave (stages ①-⑤ skipped)
+    int64_t rescue_searches = 0;      // LaCAM rescues started (at most one per run)
+    int64_t rescue_steps = 0;         // steps executed from a rescue's plan
     std::array<double, kNumStages> stage_ms{};
     std::array<double, kNumStages> stage_ms_max{};
   } totals_;

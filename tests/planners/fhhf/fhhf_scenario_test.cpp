@@ -1,6 +1,7 @@
 // Hand-made instances where FHHF's factorization matters: independent groups, a corridor that
 // only the congestion module unblocks, an agent that must step off its goal.
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include "tests/baselines/planner_harness.hpp"
 #include "tests/planners/fhhf/fhhf_test_support.hpp"
@@ -11,6 +12,7 @@ namespace {
 using mapfbench::testing::grid_from_rows;
 using mapfbench::testing::make_instance;
 using testing::make_fhhf;
+using testing::Outcome;
 using testing::run_fhhf;
 
 TEST(FhhfScenario, TwoHeadOnPairsFarApartAreTwoIndependentGroups) {
@@ -136,12 +138,53 @@ TEST(FhhfScenario, OneWideAislesDoNotLivelock) {
     const auto swapping = run_fhhf(inst, {{"max_steps", "2000"}, {"resolver.swap", "true"}});
     ASSERT_EQ(swapping.result.status, Status::solved) << seed << ": " << swapping.result.message;
     EXPECT_FALSE(swapping.violation) << swapping.violation->message;
-    // The fallback as it was (no swap, one step at a time) livelocks on every one of them.
-    const auto old =
-        run_fhhf(inst, {{"max_steps", "1000"}, {"fallback_swap", "false"}, {"fallback_hold", "0"}});
+    // The fallback as it was (no swap, one step at a time) livelocks on every one of them
+    // (without the LaCAM rescue, see the next test).
+    const auto old = run_fhhf(inst, {{"max_steps", "1000"},
+                                     {"fallback_swap", "false"},
+                                     {"fallback_hold", "0"},
+                                     {"rescue_after", "0"}});
     old_failed += old.result.status == Status::failed;
+    EXPECT_EQ(old.result.stats["rescue_searches"].get<int>(), 0);
   }
   EXPECT_EQ(old_failed, 4);
+}
+
+TEST(FhhfScenario, ALivelockedRunIsRescuedByLacam) {
+  // The livelocks of the test above (one-wide aisles, the fallback without swap): after the
+  // livelock guard has fired rescue_after (here 4) times, one LaCAM search from where the agents stand
+  // plans the rest, and the run ends solved, every step valid, the same at any thread count.
+  std::vector<std::string> rows;
+  for (int y = 0; y < 13; ++y) {
+    std::string r(31, '.');
+    if (y % 3 != 0)
+      for (int x = 0; x < 31; ++x)
+        if (x % 6 != 0) r[size_t(x)] = '@';
+    rows.push_back(r);
+  }
+  const testing::Sets old_fallback = {{"max_steps", "1000"},
+                                      {"fallback_swap", "false"},
+                                      {"fallback_hold", "0"},
+                                      {"rescue_after", "4"}};
+  for (uint64_t seed : {1, 2}) {
+    const Instance inst = mapfbench::testing::random_instance(grid_from_rows(rows), 40, seed);
+    Outcome out, two;
+    tbb::task_arena(1).execute([&] { out = run_fhhf(inst, old_fallback); });
+    tbb::task_arena(2).execute([&] { two = run_fhhf(inst, old_fallback); });
+    ASSERT_EQ(out.result.status, Status::solved) << seed << ": " << out.result.message;
+    EXPECT_FALSE(out.violation) << out.violation->message;
+    const Json& st = out.result.stats;
+    EXPECT_EQ(st["rescue_searches"].get<int>(), 1) << st.dump();
+    EXPECT_EQ(st["stall_fallbacks"].get<int>(), 4) << st.dump();
+    EXPECT_GT(st["rescue_steps"].get<int>(), 0);
+    EXPECT_TRUE(two.result.solution == out.result.solution) << seed;
+    // A higher rescue_after waits for more of the guard's firings.
+    testing::Sets later = old_fallback;
+    later.back() = {"rescue_after", "6"};
+    const auto late = run_fhhf(inst, later);
+    ASSERT_EQ(late.result.status, Status::solved) << late.result.message;
+    EXPECT_EQ(late.result.stats["stall_fallbacks"].get<int>(), 6);
+  }
 }
 
 }  // namespace
