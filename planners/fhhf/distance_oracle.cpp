@@ -5,6 +5,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <functional>
 #include <limits>
@@ -126,6 +127,37 @@ T* huge_array(std::unique_ptr<T[]>& owner, size_t count) {
   return reinterpret_cast<T*>(aligned);
 }
 
+// Faults in the whole pages of [p, p + bytes) at once, for an array every search writes whole
+// at its first query (the BFS tables): one madvise call instead of a page fault per 4 KiB in
+// the first step's parallel stage, where on a virtual machine each fault costs microseconds and
+// the threads contend for them (a fresh process: 50-70 faults on the 32 x 32 maps; its first
+// step 12-23 % shorter). Memory a process already faulted in needs none of it, and asking the
+// kernel anyway costs a page-table walk (10-30 us on those maps, measured): so only the part
+// above the highest address prefaulted so far in this process is asked for. The heap grows
+// upwards and a later run gets the memory an earlier one freed, below that mark (the harness
+// keeps freed memory; a warm-up run leaves its tables there). Best effort, results unchanged:
+// kernels before 5.14 reject the advice, and pages then fault in as before. Only below kHuge: a
+// larger slab is on huge pages (one fault per 2 MiB), and faulting it in here would zero it on
+// one thread instead of in the parallel stage.
+std::atomic<uintptr_t> prefaulted_top{0};
+
+void prefault(void* p, size_t bytes) {
+#ifdef MADV_POPULATE_WRITE
+  if (bytes >= kHuge) return;
+  const uintptr_t page = 4096;
+  uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + page - 1) & ~(page - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(page - 1);
+  uintptr_t top = prefaulted_top.load(std::memory_order_relaxed);
+  while (top < end && !prefaulted_top.compare_exchange_weak(top, end, std::memory_order_relaxed)) {
+  }
+  begin = std::max(begin, top);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
 // A BFS from `from` over its component: dist[c] (-1 where unreached) and the cells in BFS order
 // in `queue` (its last cell is a farthest one). The landmark probes below share it.
 void bfs_all(const Grid& grid, int32_t from, std::vector<int32_t>& dist,
@@ -242,13 +274,16 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
     // The queue BFS's tables where every search is one: slices of one allocation, on huge pages
     // when it fills one (a fresh vector per agent was a page fault per 4 KiB of table in the
     // first step: den312d's 244 tables 300, maze-128-128-10's 1,000 about 7,000).
-    if (bfs_first_ && !bit_bfs_)
+    if (bfs_first_ && !bit_bfs_) {
       queue_slab_base_ = huge_array(queue_slab_, size_t(passable) * goals.size());
+      prefault(queue_slab_base_, size_t(passable) * goals.size() * sizeof(uint16_t));
+    }
     if (bfs_first_ && !bit_bfs_ &&
         size_t(passable) * goals.size() * sizeof(int32_t) <= kQueueSlabBytes)
       queue_cells_ = huge_array(queue_slab_cells_, size_t(passable) * goals.size());
     if (bit_bfs_) {
       bfs_slab_base_ = huge_array(bfs_slab_, size_t(grid.size()) * goals.size());
+      prefault(bfs_slab_base_, size_t(grid.size()) * goals.size() * sizeof(uint16_t));
       bit_words_ = (grid.width() + 63) / 64;
       const size_t words = size_t(grid.height()) * size_t(bit_words_);
       passable_bits_.assign(words, 0);
@@ -257,6 +292,7 @@ DistanceOracle::DistanceOracle(const Grid& grid, std::span<const int32_t> goals,
           passable_bits_[size_t(y_[size_t(c)]) * size_t(bit_words_) + size_t(x_[size_t(c)] / 64)] |=
               uint64_t(1) << (x_[size_t(c)] % 64);
       bits_slab_base_ = huge_array(bits_slab_, 3 * words * goals.size());
+      prefault(bits_slab_base_, 3 * words * goals.size() * sizeof(uint64_t));
     }
   }
 }
