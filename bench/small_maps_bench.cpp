@@ -15,8 +15,8 @@
 namespace mapfbench::bench {
 namespace {
 
-constexpr const char* kMaps[] = {"empty-8-8",    "empty-16-16",     "empty-32-32",
-                                 "room-32-32-4", "maze-32-32-4",    "random-32-32-20",
+constexpr const char* kMaps[] = {"empty-8-8",      "empty-16-16",  "empty-32-32",
+                                 "room-32-32-4",   "maze-32-32-4", "random-32-32-20",
                                  "random-32-32-10"};
 constexpr int kAgents[] = {6, 25, 102, 68, 79, 81, 92};  // 10 % of the free cells
 

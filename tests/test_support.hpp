@@ -23,6 +23,21 @@ inline std::shared_ptr<const Grid> grid_from_rows(const std::vector<std::string>
   return std::make_shared<const Grid>(Grid::parse(in, "inline.map"));
 }
 
+// Shelves with one-wide aisles, warehouse-10-20-10-2-1 in miniature (31 x 13): rows of 5-cell
+// shelves between one-wide aisles, every sixth column open. Head-on meetings in the aisles are
+// everywhere; only the open columns let two agents change order.
+inline std::shared_ptr<const Grid> one_wide_aisles_grid() {
+  std::vector<std::string> rows;
+  for (int y = 0; y < 13; ++y) {
+    std::string r(31, '.');
+    if (y % 3 != 0)
+      for (int x = 0; x < 31; ++x)
+        if (x % 6 != 0) r[size_t(x)] = '@';
+    rows.push_back(r);
+  }
+  return grid_from_rows(rows);
+}
+
 // An instance from (x, y) pairs.
 inline Instance make_instance(std::shared_ptr<const Grid> grid,
                               const std::vector<std::pair<int, int>>& starts,

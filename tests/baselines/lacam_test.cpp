@@ -167,15 +167,7 @@ INSTANTIATE_TEST_SUITE_P(
 // aisles are everywhere. LaCAM2 passes them with PIBT's swap operation, so `lacam` (swap on by
 // default) finds a solution within a node cap that the search without swap does not reach.
 Instance aisles_instance(int agents, uint64_t seed) {
-  std::vector<std::string> rows;
-  for (int y = 0; y < 13; ++y) {
-    std::string r(31, '.');
-    if (y % 3 != 0)
-      for (int x = 0; x < 31; ++x)
-        if (x % 6 != 0) r[size_t(x)] = '@';
-    rows.push_back(r);
-  }
-  return random_instance(grid_from_rows(rows), agents, seed);
+  return random_instance(mapfbench::testing::one_wide_aisles_grid(), agents, seed);
 }
 
 TEST(Lacam, DefaultSwapPassesHeadOnInOneWideAisles) {

@@ -206,7 +206,7 @@ TEST(FhhfRamp, PlansTheFirstStepAtTheShortHorizonAndSkipsTheRefinerWhileRamping)
   };
   const PlanResult defaults = with(plus, {});
   const PlanResult one = with(plus, {{"ramp_horizon", "1"}});
-  const PlanResult off = with(plus, {{"ramp_horizon", "0"}});          // every step plans H
+  const PlanResult off = with(plus, {{"ramp_horizon", "0"}});         // every step plans H
   const PlanResult long_ramp = with(plus, {{"ramp_horizon", "10"}});  // starts at H: no ramp
   const PlanResult ramp = with(plus, {{"ramp_horizon", "2"}});        // H = 2, 4, 8, then 10
   const PlanResult short_h =

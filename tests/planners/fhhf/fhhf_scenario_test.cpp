@@ -121,17 +121,10 @@ TEST(FhhfScenario, OneWideAislesDoNotLivelock) {
   // change order in an aisle can only do so at a junction; plain PIBT pushes them back and forth,
   // and FHHF's plans between fallback steps undo the fallback's progress. The fallback with
   // swap, keeping control for H steps, passes every such meeting.
-  std::vector<std::string> rows;
-  for (int y = 0; y < 13; ++y) {
-    std::string r(31, '.');
-    if (y % 3 != 0)
-      for (int x = 0; x < 31; ++x)
-        if (x % 6 != 0) r[size_t(x)] = '@';
-    rows.push_back(r);
-  }
+  const auto grid = mapfbench::testing::one_wide_aisles_grid();
   int old_failed = 0;
   for (uint64_t seed : {1, 2, 3, 4}) {
-    const Instance inst = mapfbench::testing::random_instance(grid_from_rows(rows), 40, seed);
+    const Instance inst = mapfbench::testing::random_instance(grid, 40, seed);
     const auto out = run_fhhf(inst, {{"max_steps", "2000"}});
     ASSERT_EQ(out.result.status, Status::solved) << seed << ": " << out.result.message;
     EXPECT_FALSE(out.violation) << out.violation->message;
@@ -152,22 +145,16 @@ TEST(FhhfScenario, OneWideAislesDoNotLivelock) {
 
 TEST(FhhfScenario, ALivelockedRunIsRescuedByLacam) {
   // The livelocks of the test above (one-wide aisles, the fallback without swap): after the
-  // livelock guard has fired rescue_after (here 4) times, one LaCAM search from where the agents stand
-  // plans the rest, and the run ends solved, every step valid, the same at any thread count.
-  std::vector<std::string> rows;
-  for (int y = 0; y < 13; ++y) {
-    std::string r(31, '.');
-    if (y % 3 != 0)
-      for (int x = 0; x < 31; ++x)
-        if (x % 6 != 0) r[size_t(x)] = '@';
-    rows.push_back(r);
-  }
+  // livelock guard has fired rescue_after (here 4) times, one LaCAM search from where the
+  // agents stand plans the rest, and the run ends solved, every step valid, the same at any
+  // thread count.
+  const auto grid = mapfbench::testing::one_wide_aisles_grid();
   const testing::Sets old_fallback = {{"max_steps", "1000"},
                                       {"fallback_swap", "false"},
                                       {"fallback_hold", "0"},
                                       {"rescue_after", "4"}};
   for (uint64_t seed : {1, 2}) {
-    const Instance inst = mapfbench::testing::random_instance(grid_from_rows(rows), 40, seed);
+    const Instance inst = mapfbench::testing::random_instance(grid, 40, seed);
     Outcome out, two;
     tbb::task_arena(1).execute([&] { out = run_fhhf(inst, old_fallback); });
     tbb::task_arena(2).execute([&] { two = run_fhhf(inst, old_fallback); });
